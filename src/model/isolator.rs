@@ -1,0 +1,528 @@
+//! Energy, forces, equations of motion and static equilibrium of the isolator
+//! (`MODEL.md` §5-§6).
+
+use super::kinematics::{LegAngles, Matrix3, Mechanism, PitchTrig, Pose, RangeError};
+use super::params::{ParameterError, Parameters};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Motion of the rigid base: pose `(xs, ys, ts)` and velocity `(vxs, vys, ws)`
+/// in the inertial frame.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct BaseMotion {
+    /// `(xs, ys, ts)`: m, m, rad.
+    pub pose: [f64; 3],
+    /// `(vxs, vys, ws)`: m/s, m/s, rad/s.
+    pub velocity: [f64; 3],
+}
+
+/// Absolute state of the platform: pose `(X, Y, T)` and velocity `(VX, VY, W)`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct PlatformState {
+    /// `(X, Y, T)`: displacement from the unloaded configuration with the base at zero, m, m, rad.
+    pub pose: [f64; 3],
+    /// `(VX, VY, W)`: m/s, m/s, rad/s.
+    pub velocity: [f64; 3],
+}
+
+/// Elastic state of the legs at one relative pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Elastic {
+    /// `V(q)`, J.
+    pub energy: f64,
+    /// `dV/dq`: N, N, N·m.
+    pub gradient: [f64; 3],
+    /// Angles and angle gradients of the four legs.
+    pub legs: [LegAngles; 4],
+}
+
+/// Everything the equations of motion give at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Response {
+    /// Relative pose `q` in the base frame.
+    pub relative_pose: Pose,
+    /// Relative velocity `dq/dt` in the base frame.
+    pub relative_velocity: [f64; 3],
+    /// Elastic state at `q`.
+    pub elastic: Elastic,
+    /// Generalised force `Q = -dV/dq - C(q) dq/dt` in the base frame (N, N, N·m).
+    pub generalised_force: [f64; 3],
+    /// Force `F` (inertial frame) and torque the legs put on the platform.
+    pub platform_wrench: [f64; 3],
+    /// Platform acceleration `(AX, AY, alpha)` including gravity.
+    pub platform_acceleration: [f64; 3],
+    /// Force and torque (about the base reference point) the legs put on the base.
+    pub base_load: [f64; 3],
+    /// Power dissipated by all dampers, W (never negative).
+    pub dissipation_power: f64,
+    /// Power the base puts into legs and platform, W.
+    pub base_power: f64,
+}
+
+/// Why no static equilibrium was found.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EquilibriumError {
+    /// The payload is heavier than the legs can carry before bottoming out.
+    Overloaded {
+        /// `m g` projected on the base's vertical, N.
+        load: f64,
+        /// The largest vertical elastic force along the pure-compression path, N.
+        capacity: f64,
+        /// Compression `-qy / h0` where that largest force occurs.
+        at_compression: f64,
+    },
+    /// Newton's method did not converge.
+    NotConverged {
+        /// Iterations taken.
+        iterations: usize,
+        /// Residual norm reached, N or N·m.
+        residual: f64,
+    },
+}
+
+impl fmt::Display for EquilibriumError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EquilibriumError::Overloaded {
+                load,
+                capacity,
+                at_compression,
+            } => write!(
+                f,
+                "the payload weight m*g = {load:.6} N exceeds the largest vertical load the legs can carry \
+                 before bottoming out, {capacity:.6} N (reached at compression {at_compression:.4}); \
+                 reduce m or g, or stiffen the hinges (k1, k2, k3)"
+            ),
+            EquilibriumError::NotConverged {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "no static equilibrium found: Newton's method stopped after {iterations} iterations \
+                 with residual {residual:.3e}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for EquilibriumError {}
+
+/// A static equilibrium and how it was found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Equilibrium {
+    /// Relative pose at equilibrium.
+    pub relative_pose: Pose,
+    /// Newton iterations taken.
+    pub iterations: usize,
+    /// Final residual norm of `dV/dq - R(-ts)(0, -m g)`.
+    pub residual: f64,
+    /// Whether the stiffness matrix there is positive definite.
+    pub stable: bool,
+}
+
+/// The isolator: parameters and the mechanism derived from them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Isolator {
+    /// The parameters it was built from.
+    pub parameters: Parameters,
+    /// Derived geometry.
+    pub mechanism: Mechanism,
+}
+
+#[inline]
+fn dot3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+impl Isolator {
+    /// Validates the parameters and derives the mechanism.
+    pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
+        let mechanism = Mechanism::new(&parameters)?;
+        Ok(Self {
+            parameters,
+            mechanism,
+        })
+    }
+
+    /// Relative pose `q` from the absolute platform pose and the base pose (`MODEL.md` §2).
+    #[inline]
+    pub fn relative_pose(&self, platform_pose: &[f64; 3], base_pose: &[f64; 3]) -> Pose {
+        let height = self.mechanism.height;
+        let (sin_base, cos_base) = base_pose[2].sin_cos();
+        let dx = platform_pose[0] - base_pose[0];
+        let dy = height + platform_pose[1] - base_pose[1];
+        [
+            cos_base * dx + sin_base * dy,
+            -sin_base * dx + cos_base * dy - height,
+            platform_pose[2] - base_pose[2],
+        ]
+    }
+
+    /// Absolute platform pose from a relative pose and the base pose (inverse of [`Self::relative_pose`]).
+    #[inline]
+    pub fn absolute_pose(&self, relative_pose: &Pose, base_pose: &[f64; 3]) -> [f64; 3] {
+        let height = self.mechanism.height;
+        let (sin_base, cos_base) = base_pose[2].sin_cos();
+        let bx = relative_pose[0];
+        let by = relative_pose[1] + height;
+        [
+            base_pose[0] + cos_base * bx - sin_base * by,
+            base_pose[1] + sin_base * bx + cos_base * by - height,
+            relative_pose[2] + base_pose[2],
+        ]
+    }
+
+    /// Absolute platform velocity that gives the relative velocity `relative_velocity`
+    /// at relative pose `relative_pose` on a moving base.
+    #[inline]
+    pub fn absolute_velocity(
+        &self,
+        relative_pose: &Pose,
+        relative_velocity: &[f64; 3],
+        base: &BaseMotion,
+    ) -> [f64; 3] {
+        let height = self.mechanism.height;
+        let (sin_base, cos_base) = base.pose[2].sin_cos();
+        let omega = base.velocity[2];
+        // Invert q̇x = c dVx + s dVy + w (qy + H), q̇y = -s dVx + c dVy - w qx.
+        let ax = relative_velocity[0] - omega * (relative_pose[1] + height);
+        let ay = relative_velocity[1] + omega * relative_pose[0];
+        [
+            base.velocity[0] + cos_base * ax - sin_base * ay,
+            base.velocity[1] + sin_base * ax + cos_base * ay,
+            relative_velocity[2] + omega,
+        ]
+    }
+
+    /// Elastic energy, its gradient and the leg angles at `q`.
+    #[inline]
+    pub fn elastic(&self, q: Pose) -> Result<Elastic, RangeError> {
+        let mechanism = &self.mechanism;
+        mechanism.check_pose(q)?;
+        let trig = PitchTrig::new(q[2]);
+        let stiffness = &self.parameters.hinge_stiffness;
+        let rest = &mechanism.rest_angles;
+        let mut energy = 0.0;
+        let mut gradient = [0.0; 3];
+        let mut legs = [LegAngles {
+            angles: [0.0; 3],
+            gradient: [[0.0; 3]; 3],
+        }; 4];
+        for (index, leg) in legs.iter_mut().enumerate() {
+            *leg = mechanism.leg_angles(index, q, trig)?;
+            for hinge in 0..3 {
+                let deflection = leg.angles[hinge] - rest[hinge];
+                let moment = stiffness[hinge] * deflection;
+                energy += 0.5 * moment * deflection;
+                for (axis, value) in gradient.iter_mut().enumerate() {
+                    *value += moment * leg.gradient[hinge][axis];
+                }
+            }
+        }
+        Ok(Elastic {
+            energy,
+            gradient,
+            legs,
+        })
+    }
+
+    /// Exact stiffness matrix `d²V/dq²` at `q`.
+    pub fn stiffness_matrix(&self, q: Pose) -> Result<Matrix3, RangeError> {
+        let mechanism = &self.mechanism;
+        mechanism.check_pose(q)?;
+        let trig = PitchTrig::new(q[2]);
+        let stiffness = &self.parameters.hinge_stiffness;
+        let rest = &mechanism.rest_angles;
+        let mut matrix = [[0.0; 3]; 3];
+        for index in 0..4 {
+            let (leg, hessians) = mechanism.leg_angles_with_hessians(index, q, trig)?;
+            for hinge in 0..3 {
+                let deflection = leg.angles[hinge] - rest[hinge];
+                let grad = &leg.gradient[hinge];
+                for a in 0..3 {
+                    for b in 0..3 {
+                        matrix[a][b] += stiffness[hinge]
+                            * (grad[a] * grad[b] + deflection * hessians[hinge][a][b]);
+                    }
+                }
+            }
+        }
+        Ok(matrix)
+    }
+
+    /// Damping matrix `C(q) = sum c_j J_ij^T J_ij` of the hinge dampers, plus the
+    /// generalised dampers on the diagonal.
+    pub fn damping_matrix(&self, q: Pose) -> Result<Matrix3, RangeError> {
+        let elastic = self.elastic(q)?;
+        let damping = &self.parameters.hinge_damping;
+        let mut matrix = [[0.0; 3]; 3];
+        for leg in &elastic.legs {
+            for hinge in 0..3 {
+                let grad = &leg.gradient[hinge];
+                for a in 0..3 {
+                    for b in 0..3 {
+                        matrix[a][b] += damping[hinge] * grad[a] * grad[b];
+                    }
+                }
+            }
+        }
+        for (axis, value) in self.parameters.generalised_damping.iter().enumerate() {
+            matrix[axis][axis] += value;
+        }
+        Ok(matrix)
+    }
+
+    /// Relative velocity `dq/dt` in the base frame, exact for a turning base (`MODEL.md` §5).
+    #[inline]
+    pub fn relative_velocity(
+        &self,
+        relative_pose: &Pose,
+        platform: &PlatformState,
+        base: &BaseMotion,
+    ) -> [f64; 3] {
+        let (sin_base, cos_base) = base.pose[2].sin_cos();
+        let dvx = platform.velocity[0] - base.velocity[0];
+        let dvy = platform.velocity[1] - base.velocity[1];
+        let omega = base.velocity[2];
+        [
+            cos_base * dvx + sin_base * dvy + omega * (relative_pose[1] + self.mechanism.height),
+            -sin_base * dvx + cos_base * dvy - omega * relative_pose[0],
+            platform.velocity[2] - omega,
+        ]
+    }
+
+    /// Forces, accelerations, base load and powers for a platform state on a moving base.
+    #[inline]
+    pub fn respond(
+        &self,
+        platform: &PlatformState,
+        base: &BaseMotion,
+    ) -> Result<Response, RangeError> {
+        let parameters = &self.parameters;
+        let q = self.relative_pose(&platform.pose, &base.pose);
+        let q_dot = self.relative_velocity(&q, platform, base);
+        let elastic = self.elastic(q)?;
+
+        let mut force = [
+            -elastic.gradient[0],
+            -elastic.gradient[1],
+            -elastic.gradient[2],
+        ];
+        let mut dissipation_power = 0.0;
+        for leg in &elastic.legs {
+            for hinge in 0..3 {
+                let rate = dot3(&leg.gradient[hinge], &q_dot);
+                let moment = parameters.hinge_damping[hinge] * rate;
+                dissipation_power += moment * rate;
+                for (axis, value) in force.iter_mut().enumerate() {
+                    *value -= moment * leg.gradient[hinge][axis];
+                }
+            }
+        }
+        for axis in 0..3 {
+            let damper_force = parameters.generalised_damping[axis] * q_dot[axis];
+            force[axis] -= damper_force;
+            dissipation_power += damper_force * q_dot[axis];
+        }
+
+        let (sin_base, cos_base) = base.pose[2].sin_cos();
+        let fx = cos_base * force[0] - sin_base * force[1];
+        let fy = sin_base * force[0] + cos_base * force[1];
+        let torque = force[2];
+        let lever = [
+            platform.pose[0] - base.pose[0],
+            self.mechanism.height + platform.pose[1] - base.pose[1],
+        ];
+        let moment_about_base = torque + lever[0] * fy - lever[1] * fx;
+        let base_power =
+            fx * base.velocity[0] + fy * base.velocity[1] + moment_about_base * base.velocity[2];
+
+        Ok(Response {
+            relative_pose: q,
+            relative_velocity: q_dot,
+            elastic,
+            generalised_force: force,
+            platform_wrench: [fx, fy, torque],
+            platform_acceleration: [
+                fx / parameters.mass,
+                fy / parameters.mass - parameters.gravity,
+                torque / parameters.inertia,
+            ],
+            base_load: [-fx, -fy, -moment_about_base],
+            dissipation_power,
+            base_power,
+        })
+    }
+
+    /// Kinetic energy of the platform, J.
+    #[inline]
+    pub fn kinetic_energy(&self, platform: &PlatformState) -> f64 {
+        let v = &platform.velocity;
+        0.5 * self.parameters.mass * (v[0] * v[0] + v[1] * v[1])
+            + 0.5 * self.parameters.inertia * v[2] * v[2]
+    }
+
+    /// Gravitational potential `m g Y` of the platform, J (zero in the unloaded configuration).
+    #[inline]
+    pub fn gravitational_energy(&self, platform: &PlatformState) -> f64 {
+        self.parameters.mass * self.parameters.gravity * platform.pose[1]
+    }
+
+    /// Static equilibrium relative to a base turned by `base_pitch`: solves
+    /// `dV/dq = R(-ts) (0, -m g)` by Newton's method from `qy = -h0/2`.
+    pub fn static_equilibrium(&self, base_pitch: f64) -> Result<Equilibrium, EquilibriumError> {
+        let weight = self.parameters.mass * self.parameters.gravity;
+        let (sin_base, cos_base) = base_pitch.sin_cos();
+        // Gravity (0, -m g) in the base frame.
+        let load = [-sin_base * weight, -cos_base * weight, 0.0];
+        let residual_at = |q: Pose| -> Result<[f64; 3], RangeError> {
+            let elastic = self.elastic(q)?;
+            Ok([
+                elastic.gradient[0] - load[0],
+                elastic.gradient[1] - load[1],
+                elastic.gradient[2] - load[2],
+            ])
+        };
+        let norm = |r: &[f64; 3]| {
+            (r[0] * r[0] + r[1] * r[1] + (r[2] / self.mechanism.height).powi(2)).sqrt()
+        };
+        let overloaded = || {
+            let (capacity, at_compression) = self.vertical_capacity();
+            EquilibriumError::Overloaded {
+                load: cos_base * weight,
+                capacity,
+                at_compression,
+            }
+        };
+
+        let mut q = [0.0, -0.5 * self.parameters.reference_height, 0.0];
+        if q[1] <= -self.mechanism.height {
+            q[1] = -0.5 * self.mechanism.height;
+        }
+        let mut residual = residual_at(q).map_err(|_| overloaded())?;
+        let tolerance = 1e-13 * weight.max(f64::MIN_POSITIVE);
+        const MAX_ITERATIONS: usize = 100;
+        for iteration in 0..MAX_ITERATIONS {
+            if norm(&residual) <= tolerance {
+                return Ok(self.finish_equilibrium(q, iteration, norm(&residual)));
+            }
+            let stiffness = self.stiffness_matrix(q).map_err(|_| overloaded())?;
+            let Some(step) = solve3(&stiffness, &residual) else {
+                return Err(overloaded());
+            };
+            // Damped Newton: halve the step until the pose is in range and the residual drops.
+            let mut scale = 1.0;
+            let mut accepted = None;
+            for _ in 0..60 {
+                let trial = [
+                    q[0] - scale * step[0],
+                    q[1] - scale * step[1],
+                    q[2] - scale * step[2],
+                ];
+                if let Ok(trial_residual) = residual_at(trial) {
+                    if norm(&trial_residual) < norm(&residual)
+                        || scale < 1e-3 && norm(&trial_residual).is_finite()
+                    {
+                        accepted = Some((trial, trial_residual));
+                        break;
+                    }
+                }
+                scale *= 0.5;
+            }
+            let Some((trial, trial_residual)) = accepted else {
+                return Err(overloaded());
+            };
+            let step_size = (trial[0] - q[0]).abs() + (trial[1] - q[1]).abs();
+            q = trial;
+            residual = trial_residual;
+            if step_size <= 1e-16 * self.mechanism.height
+                && norm(&residual) <= 1e-9 * weight.max(1e-300)
+            {
+                return Ok(self.finish_equilibrium(q, iteration + 1, norm(&residual)));
+            }
+        }
+        let residual_norm = norm(&residual);
+        if residual_norm <= 1e-9 * weight {
+            return Ok(self.finish_equilibrium(q, MAX_ITERATIONS, residual_norm));
+        }
+        let (capacity, _) = self.vertical_capacity();
+        if cos_base * weight > capacity {
+            return Err(overloaded());
+        }
+        Err(EquilibriumError::NotConverged {
+            iterations: MAX_ITERATIONS,
+            residual: residual_norm,
+        })
+    }
+
+    fn finish_equilibrium(&self, q: Pose, iterations: usize, residual: f64) -> Equilibrium {
+        let stable = self
+            .stiffness_matrix(q)
+            .map(|k| is_positive_definite(&k))
+            .unwrap_or(false);
+        Equilibrium {
+            relative_pose: q,
+            iterations,
+            residual,
+            stable,
+        }
+    }
+
+    /// The largest vertical elastic force `-dV/dqy` along pure compression
+    /// (`qx = qt = 0`) before a leg or the platform leaves the range, and the
+    /// compression `-qy/h0` where it occurs.
+    pub fn vertical_capacity(&self) -> (f64, f64) {
+        const SAMPLES: usize = 2000;
+        let height = self.mechanism.height;
+        let mut best = (f64::NEG_INFINITY, 0.0);
+        for sample in 1..SAMPLES {
+            let qy = -height * sample as f64 / SAMPLES as f64;
+            match self.elastic([0.0, qy, 0.0]) {
+                Ok(elastic) => {
+                    let force = -elastic.gradient[1];
+                    if force > best.0 {
+                        best = (force, -qy / self.parameters.reference_height);
+                    }
+                }
+                Err(_) => break,
+            }
+        }
+        best
+    }
+
+    /// Undamped natural frequencies (Hz, ascending) of the linearisation about
+    /// relative pose `q`, with mass matrix `diag(m, m, I)`.
+    pub fn natural_frequencies(&self, q: Pose) -> Result<[f64; 3], RangeError> {
+        let stiffness = self.stiffness_matrix(q)?;
+        let scale = [
+            1.0 / self.parameters.mass.sqrt(),
+            1.0 / self.parameters.mass.sqrt(),
+            1.0 / self.parameters.inertia.sqrt(),
+        ];
+        let matrix = nalgebra::Matrix3::from_fn(|a, b| stiffness[a][b] * scale[a] * scale[b]);
+        let eigen = nalgebra::SymmetricEigen::new(matrix);
+        let mut frequencies = [0.0; 3];
+        for (value, eigenvalue) in frequencies.iter_mut().zip(eigen.eigenvalues.iter()) {
+            *value = eigenvalue.max(0.0).sqrt() / std::f64::consts::TAU;
+        }
+        frequencies.sort_by(f64::total_cmp);
+        Ok(frequencies)
+    }
+}
+
+/// Solves `a x = b` for a 3x3 system; `None` if singular.
+fn solve3(a: &Matrix3, b: &[f64; 3]) -> Option<[f64; 3]> {
+    let matrix = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+    let rhs = nalgebra::Vector3::new(b[0], b[1], b[2]);
+    let x = matrix.lu().solve(&rhs)?;
+    if x.iter().all(|v| v.is_finite()) {
+        Some([x[0], x[1], x[2]])
+    } else {
+        None
+    }
+}
+
+fn is_positive_definite(a: &Matrix3) -> bool {
+    let matrix = nalgebra::Matrix3::from_fn(|i, j| 0.5 * (a[i][j] + a[j][i]));
+    matrix.cholesky().is_some()
+}

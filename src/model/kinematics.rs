@@ -1,0 +1,439 @@
+//! Geometry of the four legs and the closed-form kinematics of one leg
+//! (`MODEL.md` §3-§4), with exact first and second derivatives.
+
+use super::params::{ParameterError, Parameters};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+use std::fmt;
+
+/// A relative pose `q = (qx, qy, qt)` of the platform in the base frame.
+pub type Pose = [f64; 3];
+/// A 3x3 matrix, row major.
+pub type Matrix3 = [[f64; 3]; 3];
+
+/// Where one leg attaches and which way it is mirrored.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LegGeometry {
+    /// `r_i`: x of the platform hinge III in the platform frame, m.
+    pub platform_hinge_x: f64,
+    /// `s_i`: mirror sign of the leg's own x axis (+1 or -1).
+    pub mirror: f64,
+    /// `a_i`: x of the base hinge I in the base frame, m.
+    pub base_hinge_x: f64,
+}
+
+/// The mechanism derived from the parameters: rest angles, height and legs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Mechanism {
+    /// `l1`, m.
+    pub rod1_length: f64,
+    /// `l2`, m.
+    pub rod2_length: f64,
+    /// Rest angles `(alpha0, beta0, gamma0)`, rad.
+    pub rest_angles: [f64; 3],
+    /// `cx`: horizontal reach of one leg at rest, m.
+    pub rest_reach: f64,
+    /// `H`: undeformed height of the platform reference point above the base, m.
+    pub height: f64,
+    /// The four legs, in the order of `MODEL.md` §3.
+    pub legs: [LegGeometry; 4],
+}
+
+/// Why a pose is outside the mechanism's range of motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RangeError {
+    /// A leg cannot close: the chain would have to be straight or folded flat.
+    LegCannotClose {
+        /// Leg number, 1 to 4.
+        leg: usize,
+        /// The relative pose asked for.
+        pose: Pose,
+        /// Distance between the leg's base and platform hinges, m.
+        hinge_distance: f64,
+        /// The smallest and largest distances the chain can span, m.
+        span: (f64, f64),
+    },
+    /// The platform has reached the base (`qy <= -H`).
+    PlatformAtBase {
+        /// The relative pose asked for.
+        pose: Pose,
+        /// `H`, m.
+        height: f64,
+    },
+    /// A pose component is NaN or infinite.
+    NonFinitePose {
+        /// The relative pose asked for.
+        pose: Pose,
+    },
+}
+
+impl fmt::Display for RangeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RangeError::LegCannotClose {
+                leg,
+                pose,
+                hinge_distance,
+                span,
+            } => {
+                let shape = if *hinge_distance >= span.1 {
+                    "stretched straight"
+                } else {
+                    "folded flat"
+                };
+                write!(
+                    f,
+                    "leg {leg} cannot close at relative pose (x = {:.6e} m, y = {:.6e} m, theta = {:.6e} rad): \
+                     its hinges are {:.6e} m apart, outside the open range ({:.6e}, {:.6e}) m the two rods span \
+                     (the chain would be {shape})",
+                    pose[0], pose[1], pose[2], hinge_distance, span.0, span.1
+                )
+            }
+            RangeError::PlatformAtBase { pose, height } => write!(
+                f,
+                "the platform reaches the base at relative pose (x = {:.6e} m, y = {:.6e} m, theta = {:.6e} rad): \
+                 compression y <= -H = {:.6e} m",
+                pose[0], pose[1], pose[2], -height
+            ),
+            RangeError::NonFinitePose { pose } => write!(
+                f,
+                "relative pose (x = {}, y = {}, theta = {}) is not finite",
+                pose[0], pose[1], pose[2]
+            ),
+        }
+    }
+}
+
+impl std::error::Error for RangeError {}
+
+/// The three hinge angles of one leg and their gradients with respect to `q`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegAngles {
+    /// `(alpha, beta, gamma)`, rad.
+    pub angles: [f64; 3],
+    /// `gradient[j][k] = d angle_j / d q_k`.
+    pub gradient: Matrix3,
+}
+
+/// Sine and cosine of the relative pitch, shared by all legs.
+#[derive(Debug, Clone, Copy)]
+pub struct PitchTrig {
+    /// `sin qt`.
+    pub sin: f64,
+    /// `cos qt`.
+    pub cos: f64,
+}
+
+impl PitchTrig {
+    /// Evaluates both once.
+    #[inline]
+    pub fn new(pitch: f64) -> Self {
+        let (sin, cos) = pitch.sin_cos();
+        Self { sin, cos }
+    }
+}
+
+/// Intermediate values of one leg's closed form, kept for the second derivatives.
+#[derive(Debug, Clone, Copy)]
+struct LegSolution {
+    /// `P` in the leg frame.
+    tip: [f64; 2],
+    /// `|P|²`.
+    distance_squared: f64,
+    /// `|P|`.
+    distance: f64,
+    /// `cos beta`.
+    cos_beta: f64,
+    /// `sin beta = sqrt(1 - cos² beta)`.
+    sin_beta: f64,
+    /// Cosine of the angle between `P` and rod 1 (`w` in the docs below).
+    cos_psi: f64,
+    /// Its sine.
+    sin_psi: f64,
+    /// `dP/dq` (2 x 3): row 0 is `Px`, row 1 is `Py`.
+    tip_jacobian: [[f64; 3]; 2],
+    angles: [f64; 3],
+}
+
+impl Mechanism {
+    /// Derives the mechanism and checks that the rest configuration is a real,
+    /// non-singular one with the platform above the base.
+    pub fn new(parameters: &Parameters) -> Result<Self, ParameterError> {
+        parameters.validate()?;
+        let l1 = parameters.rod1_length;
+        let l2 = parameters.rod2_length;
+        let alpha0 = parameters.alpha0;
+        let beta0 = parameters.beta0;
+        let gamma0 = TAU - alpha0 - beta0;
+        let rest_reach = l1 * alpha0.cos() - l2 * (alpha0 + beta0).cos();
+        let height = l1 * alpha0.sin() - l2 * (alpha0 + beta0).sin();
+        if !(height > 0.0) {
+            return Err(ParameterError {
+                parameter: "beta0",
+                value: beta0,
+                requirement: format!(
+                    "with l1 = {l1}, l2 = {l2}, alpha0 = {alpha0} the undeformed height \
+                     H = l1 sin(alpha0) - l2 sin(alpha0 + beta0) = {height} m must be positive"
+                ),
+            });
+        }
+        let outer = parameters.pair_distance + parameters.hinge_offset;
+        let inner = parameters.pair_distance - parameters.hinge_offset;
+        let leg = |platform_hinge_x: f64, mirror: f64| LegGeometry {
+            platform_hinge_x,
+            mirror,
+            base_hinge_x: platform_hinge_x - mirror * rest_reach,
+        };
+        let mechanism = Self {
+            rod1_length: l1,
+            rod2_length: l2,
+            rest_angles: [alpha0, beta0, gamma0],
+            rest_reach,
+            height,
+            legs: [
+                leg(-outer, 1.0),
+                leg(-inner, -1.0),
+                leg(inner, 1.0),
+                leg(outer, -1.0),
+            ],
+        };
+        // The closed form must give back the rest angles: this fails only if
+        // the rest configuration is not on the branch the closed form follows.
+        let rest = mechanism
+            .leg_angles(0, [0.0; 3], PitchTrig::new(0.0))
+            .map_err(|error| ParameterError {
+                parameter: "beta0",
+                value: beta0,
+                requirement: format!("the rest configuration must be reachable: {error}"),
+            })?;
+        let mismatch = (rest.angles[0] - alpha0).abs() + (rest.angles[1] - beta0).abs();
+        if !(mismatch < 1e-9) {
+            return Err(ParameterError {
+                parameter: "alpha0",
+                value: alpha0,
+                requirement: format!(
+                    "the rest configuration (alpha0, beta0) = ({alpha0}, {beta0}) must be the elbow-up \
+                     branch of the leg (hinge II outside the line from hinge I to hinge III); \
+                     the closed form gives ({}, {})",
+                    rest.angles[0], rest.angles[1]
+                ),
+            });
+        }
+        Ok(mechanism)
+    }
+
+    /// `(min, max)` distance between a leg's end hinges that the chain can span.
+    #[inline]
+    pub fn span(&self) -> (f64, f64) {
+        (
+            (self.rod1_length - self.rod2_length).abs(),
+            self.rod1_length + self.rod2_length,
+        )
+    }
+
+    /// Checks that `q` is finite and the platform is above the base.
+    #[inline]
+    pub fn check_pose(&self, q: Pose) -> Result<(), RangeError> {
+        if !(q[0].is_finite() && q[1].is_finite() && q[2].is_finite()) {
+            return Err(RangeError::NonFinitePose { pose: q });
+        }
+        if q[1] <= -self.height {
+            return Err(RangeError::PlatformAtBase {
+                pose: q,
+                height: self.height,
+            });
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn solve_leg(&self, index: usize, q: Pose, trig: PitchTrig) -> Result<LegSolution, RangeError> {
+        let leg = &self.legs[index];
+        let (l1, l2) = (self.rod1_length, self.rod2_length);
+        let r = leg.platform_hinge_x;
+        let s = leg.mirror;
+        // Platform hinge in the base frame, then in the leg's mirrored frame.
+        let px = s * (q[0] + r * trig.cos - leg.base_hinge_x);
+        let py = self.height + q[1] + r * trig.sin;
+        let distance_squared = px * px + py * py;
+        let distance = distance_squared.sqrt();
+        let span = self.span();
+        if !(distance > span.0 && distance < span.1) {
+            return Err(RangeError::LegCannotClose {
+                leg: index + 1,
+                pose: q,
+                hinge_distance: distance,
+                span,
+            });
+        }
+        let cos_beta = (l1 * l1 + l2 * l2 - distance_squared) / (2.0 * l1 * l2);
+        let cos_psi = (l1 * l1 + distance_squared - l2 * l2) / (2.0 * l1 * distance);
+        // Inside the open span both cosines are strictly inside (-1, 1) in exact
+        // arithmetic; clamp against rounding at the very edge.
+        let cos_beta = cos_beta.clamp(-1.0, 1.0);
+        let cos_psi = cos_psi.clamp(-1.0, 1.0);
+        let sin_beta = (1.0 - cos_beta * cos_beta).sqrt();
+        let sin_psi = (1.0 - cos_psi * cos_psi).sqrt();
+        if !(sin_beta > 0.0 && sin_psi > 0.0) {
+            return Err(RangeError::LegCannotClose {
+                leg: index + 1,
+                pose: q,
+                hinge_distance: distance,
+                span,
+            });
+        }
+        let beta = cos_beta.acos();
+        let alpha = py.atan2(px) + cos_psi.acos();
+        let gamma = TAU + s * q[2] - alpha - beta;
+        Ok(LegSolution {
+            tip: [px, py],
+            distance_squared,
+            distance,
+            cos_beta,
+            sin_beta,
+            cos_psi,
+            sin_psi,
+            tip_jacobian: [[s, 0.0, -s * r * trig.sin], [0.0, 1.0, r * trig.cos]],
+            angles: [alpha, beta, gamma],
+        })
+    }
+
+    /// Gradients of `(alpha, beta)` with respect to the tip `P`.
+    #[inline]
+    fn tip_gradients(&self, leg: &LegSolution) -> ([f64; 2], [f64; 2]) {
+        let (l1, l2) = (self.rod1_length, self.rod2_length);
+        let [px, py] = leg.tip;
+        let d2 = leg.distance_squared;
+        // beta = acos(u), u = (l1² + l2² - D²) / (2 l1 l2): d beta/dP = P / (l1 l2 sin beta).
+        let beta_scale = 1.0 / (l1 * l2 * leg.sin_beta);
+        let grad_beta = [px * beta_scale, py * beta_scale];
+        // alpha = atan2(Py, Px) + acos(w), w = (l1² + D² - l2²) / (2 l1 D).
+        let dw_dd = (d2 - l1 * l1 + l2 * l2) / (2.0 * l1 * d2);
+        let psi_scale = -dw_dd / (leg.sin_psi * leg.distance);
+        let grad_alpha = [-py / d2 + psi_scale * px, px / d2 + psi_scale * py];
+        (grad_alpha, grad_beta)
+    }
+
+    /// The hinge angles of leg `index` (0-based) and their gradients in `q`.
+    #[inline]
+    pub fn leg_angles(
+        &self,
+        index: usize,
+        q: Pose,
+        trig: PitchTrig,
+    ) -> Result<LegAngles, RangeError> {
+        let leg = self.solve_leg(index, q, trig)?;
+        Ok(self.angles_and_gradients(index, &leg))
+    }
+
+    #[inline]
+    fn angles_and_gradients(&self, index: usize, leg: &LegSolution) -> LegAngles {
+        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(leg);
+        let jac = &leg.tip_jacobian;
+        let mut gradient = [[0.0; 3]; 3];
+        for k in 0..3 {
+            let alpha_k = grad_alpha_p[0] * jac[0][k] + grad_alpha_p[1] * jac[1][k];
+            let beta_k = grad_beta_p[0] * jac[0][k] + grad_beta_p[1] * jac[1][k];
+            gradient[0][k] = alpha_k;
+            gradient[1][k] = beta_k;
+            gradient[2][k] = -alpha_k - beta_k;
+        }
+        gradient[2][2] += self.legs[index].mirror;
+        LegAngles {
+            angles: leg.angles,
+            gradient,
+        }
+    }
+
+    /// The hinge angles, their gradients and their Hessians (`hessian[j]` is
+    /// `d² angle_j / dq²`) of leg `index`.
+    pub fn leg_angles_with_hessians(
+        &self,
+        index: usize,
+        q: Pose,
+        trig: PitchTrig,
+    ) -> Result<(LegAngles, [Matrix3; 3]), RangeError> {
+        let leg = self.solve_leg(index, q, trig)?;
+        let first = self.angles_and_gradients(index, &leg);
+        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(&leg);
+        let (l1, l2) = (self.rod1_length, self.rod2_length);
+        let [px, py] = leg.tip;
+        let d2 = leg.distance_squared;
+        let d = leg.distance;
+
+        // Hessians with respect to P (2x2).
+        let outer =
+            |a: [f64; 2], b: [f64; 2]| [[a[0] * b[0], a[0] * b[1]], [a[1] * b[0], a[1] * b[1]]];
+        // beta(u): beta' = -1/sin beta, beta'' = -u / sin³ beta; grad u = -P/(l1 l2), hess u = -I/(l1 l2).
+        let l12 = l1 * l2;
+        let beta_d2 = -leg.cos_beta / leg.sin_beta.powi(3);
+        let grad_u = [-px / l12, -py / l12];
+        let mut hess_beta = outer(grad_u, grad_u);
+        for (i, row) in hess_beta.iter_mut().enumerate() {
+            for (j, value) in row.iter_mut().enumerate() {
+                *value *= beta_d2;
+                if i == j {
+                    *value += 1.0 / (leg.sin_beta * l12);
+                }
+            }
+        }
+        // atan2(Py, Px).
+        let d4 = d2 * d2;
+        let hess_phi = [
+            [2.0 * px * py / d4, (py * py - px * px) / d4],
+            [(py * py - px * px) / d4, -2.0 * px * py / d4],
+        ];
+        // psi = acos(w(D)): w_D = (D² - l1² + l2²)/(2 l1 D²), w_DD = (l1² - l2²)/(l1 D³).
+        let w_d = (d2 - l1 * l1 + l2 * l2) / (2.0 * l1 * d2);
+        let w_dd = (l1 * l1 - l2 * l2) / (l1 * d2 * d);
+        let grad_d = [px / d, py / d];
+        let hess_d = [
+            [(1.0 - px * px / d2) / d, -px * py / (d2 * d)],
+            [-px * py / (d2 * d), (1.0 - py * py / d2) / d],
+        ];
+        let grad_w = [w_d * grad_d[0], w_d * grad_d[1]];
+        let psi_d1 = -1.0 / leg.sin_psi;
+        let psi_d2 = -leg.cos_psi / leg.sin_psi.powi(3);
+        let mut hess_alpha = [[0.0; 2]; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                let hess_w = w_dd * grad_d[i] * grad_d[j] + w_d * hess_d[i][j];
+                let hess_psi = psi_d2 * grad_w[i] * grad_w[j] + psi_d1 * hess_w;
+                hess_alpha[i][j] = hess_phi[i][j] + hess_psi;
+            }
+        }
+
+        // Chain rule to q: J^T H_P J + sum_k (d angle/dP_k) d²P_k/dq².
+        let jac = &leg.tip_jacobian;
+        let r = self.legs[index].platform_hinge_x;
+        let s = self.legs[index].mirror;
+        // Only the pitch-pitch entries of d²P/dq² are non-zero.
+        let d2px_dt2 = -s * r * trig.cos;
+        let d2py_dt2 = -r * trig.sin;
+        let to_q = |hess_p: &[[f64; 2]; 2], grad_p: &[f64; 2]| {
+            let mut h = [[0.0; 3]; 3];
+            for (a, row) in h.iter_mut().enumerate() {
+                for (b, value) in row.iter_mut().enumerate() {
+                    let mut sum = 0.0;
+                    for i in 0..2 {
+                        for j in 0..2 {
+                            sum += jac[i][a] * hess_p[i][j] * jac[j][b];
+                        }
+                    }
+                    *value = sum;
+                }
+            }
+            h[2][2] += grad_p[0] * d2px_dt2 + grad_p[1] * d2py_dt2;
+            h
+        };
+        let hessian_alpha = to_q(&hess_alpha, &grad_alpha_p);
+        let hessian_beta = to_q(&hess_beta, &grad_beta_p);
+        let mut hessian_gamma = [[0.0; 3]; 3];
+        for a in 0..3 {
+            for b in 0..3 {
+                hessian_gamma[a][b] = -hessian_alpha[a][b] - hessian_beta[a][b];
+            }
+        }
+        Ok((first, [hessian_alpha, hessian_beta, hessian_gamma]))
+    }
+}

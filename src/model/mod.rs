@@ -1,0 +1,15 @@
+//! The physics of the isolator, pure Rust: parameters, leg kinematics, forces,
+//! equations of motion and static equilibrium (`MODEL.md`). No FFI, no FMI.
+
+mod isolator;
+mod kinematics;
+mod params;
+
+pub use isolator::{
+    BaseMotion, Elastic, Equilibrium, EquilibriumError, Isolator, PlatformState, Response,
+};
+pub use kinematics::{LegAngles, LegGeometry, Matrix3, Mechanism, PitchTrig, Pose, RangeError};
+pub use params::{ParameterError, Parameters, DEFAULT_HINGE_STIFFNESS};
+
+#[cfg(test)]
+mod tests;
