@@ -1,5 +1,22 @@
 //! Coupled multi-directional QZS vibration isolator: physics, integrators and
 //! the FMI 2.0 / 3.0 Co-Simulation FMU built on them.
+//!
+//! - [`model`]: the physics (`MODEL.md`), usable as a plain Rust library.
+//! - [`solver`]: the integrators.
+//! - [`variables`]: the one variable table both `modelDescription.xml` files
+//!   are generated from.
+//! - [`instance`]: the version-neutral FMU instance and its state machine;
+//!   `fmi2` and `fmi3` are the thin `extern "C"` layers over it.
 
+// Comparisons are written `!(x > 0.0)` on purpose: they are false for NaN,
+// so a NaN never passes a validity check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Index loops over the three axes read like the equations they implement.
+#![allow(clippy::needless_range_loop)]
+
+pub mod excitation;
+pub mod input;
+pub mod logging;
 pub mod model;
 pub mod solver;
+pub mod variables;

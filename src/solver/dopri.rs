@@ -1,0 +1,955 @@
+//! Dormand-Prince 5(4) with a PI step-size controller (Hairer's DOPRI5).
+//!
+//! The step-size proposal and the controller's memory are part of the
+//! integrator's state: they survive [`Integrator::advance`] calls and
+//! serialization, so a run split at communication points (or saved and
+//! restored) takes the same steps it would have taken anyway, except for
+//! the steps shortened to land on the end times.
+
+use super::{Integrator, OdeSystem, SolverError, Statistics};
+use serde::{Deserialize, Serialize};
+
+// Butcher tableau of DOPRI5 (Hairer, Nørsett & Wanner, Solving ODE I, Table 5.2).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+// Fifth-order weights (also the last row of A: first same as last).
+const B1: f64 = 35.0 / 384.0;
+const B3: f64 = 500.0 / 1113.0;
+const B4: f64 = 125.0 / 192.0;
+const B5: f64 = -2187.0 / 6784.0;
+const B6: f64 = 11.0 / 84.0;
+// Difference between the fifth- and fourth-order weights.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+/// PI controller gain on the previous error (Hairer's default `beta`).
+const BETA: f64 = 0.04;
+/// Exponent on the current error: `1/5 - 0.75 * beta`.
+const ALPHA: f64 = 0.2 - 0.75 * BETA;
+/// Safety factor on the proposed step.
+const SAFETY: f64 = 0.9;
+/// Largest shrink of the step after a step (`h_new >= 0.2 h`).
+const MIN_FACTOR: f64 = 0.2;
+/// Largest growth of the step after a step (`h_new <= 10 h`).
+const MAX_FACTOR: f64 = 10.0;
+/// Shrink factor after a step the right-hand side refused or that produced NaN.
+const FAILURE_FACTOR: f64 = 0.25;
+/// Floor on the remembered error norm, and its value before the first step
+/// (Hairer's `facold`), so a tiny error does not blow up the PI term.
+const ERROR_NORM_FLOOR: f64 = 1.0e-4;
+/// A step that would leave less than this fraction of itself before the end
+/// time is stretched to land on it, so no sliver step follows.
+const LANDING_SLACK: f64 = 0.01;
+/// Relative floor of the minimum step: below `1e-14 * max(1, |t|)` a step no
+/// longer moves time meaningfully.
+const RELATIVE_MIN_STEP: f64 = 1.0e-14;
+
+/// Adaptive Dormand-Prince 5(4) integrator.
+///
+/// Error norm: RMS over components of `err_i / (atol_i + rtol * max(|y_i|,
+/// |y_new_i|))`; a step is accepted when the norm is at most 1.
+///
+/// Invalid settings (non-positive or non-finite tolerances or steps) are not
+/// rejected by the constructors but by [`Integrator::advance`], which returns
+/// [`SolverError::InvalidArguments`]; a deserialized copy is checked the
+/// same way.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DormandPrince45<const N: usize> {
+    rtol: f64,
+    #[serde(with = "fixed_array")]
+    atol: [f64; N],
+    max_step: f64,
+    min_step: f64,
+    /// Step the controller proposes for the next step; `None` until the first
+    /// step (then Hairer's initial-step guess is used).
+    step_proposal: Option<f64>,
+    /// Error norm of the last accepted step (floored), for the PI term.
+    previous_error_norm: f64,
+    statistics: Statistics,
+}
+
+impl<const N: usize> DormandPrince45<N> {
+    /// Integrator with relative tolerance `rtol`, per-component absolute
+    /// tolerances `atol` (each must be `> 0`) and largest step `max_step`
+    /// (`f64::INFINITY` for none).
+    pub fn new(rtol: f64, atol: [f64; N], max_step: f64) -> Self {
+        Self {
+            rtol,
+            atol,
+            max_step,
+            min_step: 0.0,
+            step_proposal: None,
+            previous_error_norm: ERROR_NORM_FLOOR,
+            statistics: Statistics::default(),
+        }
+    }
+
+    /// Sets the smallest step the controller may use before giving up. The
+    /// effective minimum at time `t` is `max(min_step, 1e-14 * max(1, |t|))`.
+    #[must_use]
+    pub fn with_min_step(mut self, min_step: f64) -> Self {
+        self.min_step = min_step;
+        self
+    }
+
+    /// Sets the first step instead of the automatic guess.
+    #[must_use]
+    pub fn with_initial_step(mut self, step: f64) -> Self {
+        self.step_proposal = Some(step);
+        self
+    }
+
+    /// Relative tolerance.
+    pub fn rtol(&self) -> f64 {
+        self.rtol
+    }
+
+    /// Absolute tolerances, one per state component.
+    pub fn atol(&self) -> &[f64; N] {
+        &self.atol
+    }
+
+    /// Largest step.
+    pub fn max_step(&self) -> f64 {
+        self.max_step
+    }
+
+    /// Configured smallest step (the effective one also has a relative floor).
+    pub fn min_step(&self) -> f64 {
+        self.min_step
+    }
+
+    /// The step the next `advance` call will try first, if one is known.
+    pub fn step_proposal(&self) -> Option<f64> {
+        self.step_proposal
+    }
+
+    /// Forgets the step proposal and the controller memory, e.g. after a
+    /// discontinuity in the system, so the next call starts with a fresh
+    /// initial-step guess. Statistics are kept.
+    pub fn reset_step_size(&mut self) {
+        self.step_proposal = None;
+        self.previous_error_norm = ERROR_NORM_FLOOR;
+    }
+
+    fn validate(&self, t_start: f64, t_end: f64) -> Result<(), &'static str> {
+        if !t_start.is_finite() || !t_end.is_finite() {
+            return Err("start and end times must be finite");
+        }
+        if t_end < t_start {
+            return Err("end time is before start time");
+        }
+        if !(self.rtol >= 0.0 && self.rtol.is_finite()) {
+            return Err("relative tolerance must be finite and >= 0");
+        }
+        if !self.atol.iter().all(|a| *a > 0.0 && a.is_finite()) {
+            return Err("absolute tolerances must be finite and > 0");
+        }
+        if self.max_step.is_nan() || self.max_step <= 0.0 {
+            return Err("maximum step must be > 0");
+        }
+        if !(self.min_step >= 0.0 && self.min_step.is_finite()) {
+            return Err("minimum step must be finite and >= 0");
+        }
+        if let Some(h) = self.step_proposal {
+            if !(h > 0.0 && h.is_finite()) {
+                return Err("initial step must be finite and > 0");
+            }
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn effective_min_step(&self, t: f64) -> f64 {
+        self.min_step.max(RELATIVE_MIN_STEP * t.abs().max(1.0))
+    }
+
+    /// RMS error norm of the error estimate against the tolerances.
+    #[inline]
+    fn error_norm(&self, error: &[f64; N], y: &[f64; N], y_new: &[f64; N]) -> f64 {
+        if N == 0 {
+            return 0.0;
+        }
+        let mut sum = 0.0;
+        for i in 0..N {
+            let scale = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
+            let ratio = error[i] / scale;
+            sum += ratio * ratio;
+        }
+        (sum / N as f64).sqrt()
+    }
+
+    /// RMS norm of `v` scaled by the tolerances at `y` (for the initial guess).
+    #[inline]
+    fn scaled_norm(&self, v: &[f64; N], y: &[f64; N]) -> f64 {
+        if N == 0 {
+            return 0.0;
+        }
+        let mut sum = 0.0;
+        for i in 0..N {
+            let ratio = v[i] / (self.atol[i] + self.rtol * y[i].abs());
+            sum += ratio * ratio;
+        }
+        (sum / N as f64).sqrt()
+    }
+
+    /// Hairer's automatic initial step (Solving ODE I, II.4): a first guess
+    /// from `|y| / |f|`, refined with an estimate of the second derivative
+    /// from one explicit Euler probe. `f0 = f(t, y)`.
+    fn initial_step<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t: f64,
+        y: &[f64; N],
+        f0: &[f64; N],
+    ) -> f64 {
+        let d0 = self.scaled_norm(y, y);
+        let d1 = self.scaled_norm(f0, y);
+        let mut h0 = if d0 < 1.0e-5 || d1 < 1.0e-5 {
+            1.0e-6
+        } else {
+            0.01 * d0 / d1
+        };
+        h0 = h0.min(self.max_step);
+        let mut y1 = [0.0; N];
+        for i in 0..N {
+            y1[i] = y[i] + h0 * f0[i];
+        }
+        let mut f1 = [0.0; N];
+        self.statistics.rhs_evaluations += 1;
+        if system.derivatives(t + h0, &y1, &mut f1).is_err() {
+            // The probe left the valid region: keep the first guess and let
+            // the step loop shrink it.
+            return h0;
+        }
+        let mut df = [0.0; N];
+        for i in 0..N {
+            df[i] = f1[i] - f0[i];
+        }
+        let d2 = self.scaled_norm(&df, y) / h0;
+        let d12 = d1.max(d2);
+        let h1 = if d12 <= 1.0e-15 || !d12.is_finite() {
+            (h0 * 1.0e-3).max(1.0e-6)
+        } else {
+            (0.01 / d12).powf(0.2)
+        };
+        (100.0 * h0).min(h1).min(self.max_step)
+    }
+}
+
+/// One trial step of size `h` from `(t, y)`, given `k1 = f(t, y)`.
+///
+/// Writes the fifth-order solution to `y_new`, `f(t_new, y_new)` to `k7`
+/// (the next step's first stage) and the local error estimate to `error`.
+/// `t_new` is passed separately so the last stages see the end time exactly.
+#[inline]
+#[allow(clippy::too_many_arguments, clippy::needless_range_loop)] // index loops mirror the tableau
+fn trial_step<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    t: f64,
+    t_new: f64,
+    h: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    y_new: &mut [f64; N],
+    k7: &mut [f64; N],
+    error: &mut [f64; N],
+    rhs_evaluations: &mut u64,
+) -> Result<(), S::Error> {
+    let mut stage = [0.0; N];
+    let mut k2 = [0.0; N];
+    let mut k3 = [0.0; N];
+    let mut k4 = [0.0; N];
+    let mut k5 = [0.0; N];
+    let mut k6 = [0.0; N];
+
+    for i in 0..N {
+        stage[i] = y[i] + h * (A21 * k1[i]);
+    }
+    *rhs_evaluations += 1;
+    system.derivatives(t + C2 * h, &stage, &mut k2)?;
+
+    for i in 0..N {
+        stage[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+    }
+    *rhs_evaluations += 1;
+    system.derivatives(t + C3 * h, &stage, &mut k3)?;
+
+    for i in 0..N {
+        stage[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+    }
+    *rhs_evaluations += 1;
+    system.derivatives(t + C4 * h, &stage, &mut k4)?;
+
+    for i in 0..N {
+        stage[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+    }
+    *rhs_evaluations += 1;
+    system.derivatives(t + C5 * h, &stage, &mut k5)?;
+
+    for i in 0..N {
+        stage[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+    }
+    *rhs_evaluations += 1;
+    system.derivatives(t_new, &stage, &mut k6)?;
+
+    for i in 0..N {
+        y_new[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]);
+    }
+    *rhs_evaluations += 1;
+    system.derivatives(t_new, y_new, k7)?;
+
+    for i in 0..N {
+        error[i] =
+            h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+    }
+    Ok(())
+}
+
+/// Why a trial step was rejected, for the error reported if the step then
+/// falls below the minimum.
+enum Rejection<E> {
+    Rhs(E),
+    NonFinite,
+    /// The error norm (finite, above 1).
+    Tolerance(f64),
+}
+
+impl<const N: usize> Integrator<N> for DormandPrince45<N> {
+    fn advance<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t_start: f64,
+        y: &mut [f64; N],
+        t_end: f64,
+    ) -> Result<(), SolverError<S::Error>> {
+        self.validate(t_start, t_end)
+            .map_err(SolverError::InvalidArguments)?;
+        if t_end == t_start {
+            return Ok(());
+        }
+
+        // The first stage is evaluated fresh on every call: the system may
+        // have changed (new inputs) since the previous call ended.
+        let mut k1 = [0.0; N];
+        self.statistics.rhs_evaluations += 1;
+        if let Err(error) = system.derivatives(t_start, y, &mut k1) {
+            return Err(SolverError::Rhs {
+                time: t_start,
+                error,
+            });
+        }
+
+        let mut h = match self.step_proposal {
+            Some(h) => h,
+            None => self.initial_step(system, t_start, y, &k1),
+        };
+        h = h.min(self.max_step);
+
+        let mut t = t_start;
+        let mut previous_rejected = false;
+        let mut y_new = [0.0; N];
+        let mut k7 = [0.0; N];
+        let mut error = [0.0; N];
+
+        loop {
+            let remaining = t_end - t;
+            // Land exactly on t_end rather than overshoot or leave a sliver;
+            // if stretching to land would break max_step, halve the rest.
+            let (h_step, t_new, lands) = if remaining > h * (1.0 + LANDING_SLACK) {
+                (h, t + h, false)
+            } else if remaining <= self.max_step {
+                (remaining, t_end, true)
+            } else {
+                let half = 0.5 * remaining;
+                (half, t + half, false)
+            };
+
+            let outcome = trial_step(
+                system,
+                t,
+                t_new,
+                h_step,
+                y,
+                &k1,
+                &mut y_new,
+                &mut k7,
+                &mut error,
+                &mut self.statistics.rhs_evaluations,
+            );
+            let rejection = match outcome {
+                Err(rhs_error) => Rejection::Rhs(rhs_error),
+                Ok(()) => {
+                    let norm = self.error_norm(&error, y, &y_new);
+                    if !norm.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
+                        Rejection::NonFinite
+                    } else if norm > 1.0 {
+                        Rejection::Tolerance(norm)
+                    } else {
+                        // Accepted.
+                        self.statistics.accepted_steps += 1;
+                        *y = y_new;
+                        k1 = k7;
+                        t = t_new;
+
+                        let current = norm.powf(ALPHA);
+                        let factor = (current / self.previous_error_norm.powf(BETA) / SAFETY)
+                            .clamp(1.0 / MAX_FACTOR, 1.0 / MIN_FACTOR);
+                        let mut h_next = (h_step / factor).min(self.max_step);
+                        if previous_rejected {
+                            h_next = h_next.min(h_step);
+                        }
+                        if h_step < h && h_next >= h_step {
+                            // Shortened only to land (or to halve the rest
+                            // before landing): the controller is
+                            // content with the size it took, so keep the
+                            // unshortened proposal for the next call.
+                            h_next = h_next.max(h).min(self.max_step);
+                        }
+                        // Keep time moving; a step this small that fails the
+                        // tolerance then ends in StepSizeTooSmall.
+                        h_next = h_next.max(self.effective_min_step(t));
+                        previous_rejected = false;
+                        self.previous_error_norm = norm.max(ERROR_NORM_FLOOR);
+                        self.step_proposal = Some(h_next);
+                        h = h_next;
+                        if lands {
+                            return Ok(());
+                        }
+                        continue;
+                    }
+                }
+            };
+
+            // Rejected: y, t, k1 and the persistent state are unchanged.
+            self.statistics.rejected_steps += 1;
+            previous_rejected = true;
+            let min_step = self.effective_min_step(t);
+            match rejection {
+                Rejection::Tolerance(norm) => {
+                    let shrink = (norm.powf(ALPHA) / SAFETY).min(1.0 / MIN_FACTOR);
+                    h = h_step / shrink;
+                    if h < min_step {
+                        return Err(SolverError::StepSizeTooSmall { time: t, step: h });
+                    }
+                }
+                Rejection::Rhs(error) => {
+                    h = h_step * FAILURE_FACTOR;
+                    if h < min_step {
+                        return Err(SolverError::Rhs { time: t, error });
+                    }
+                }
+                Rejection::NonFinite => {
+                    h = h_step * FAILURE_FACTOR;
+                    if h < min_step {
+                        return Err(SolverError::NonFinite { time: t });
+                    }
+                }
+            }
+        }
+    }
+
+    fn statistics(&self) -> Statistics {
+        self.statistics
+    }
+}
+
+/// Serde for `[f64; N]` (serde derives arrays only up to 32 and not for a
+/// const-generic length): a sequence of N floats, length-checked on reading.
+mod fixed_array {
+    use core::fmt;
+    use serde::de::{Error, SeqAccess, Visitor};
+    use serde::ser::SerializeSeq;
+    use serde::{Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer, const N: usize>(
+        values: &[f64; N],
+        serializer: S,
+    ) -> Result<S::Ok, S::Error> {
+        let mut seq = serializer.serialize_seq(Some(N))?;
+        for value in values {
+            seq.serialize_element(value)?;
+        }
+        seq.end()
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
+        deserializer: D,
+    ) -> Result<[f64; N], D::Error> {
+        struct ArrayVisitor<const N: usize>;
+
+        impl<'de, const N: usize> Visitor<'de> for ArrayVisitor<N> {
+            type Value = [f64; N];
+
+            fn expecting(&self, formatter: &mut fmt::Formatter) -> fmt::Result {
+                write!(formatter, "a sequence of {N} floats")
+            }
+
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[f64; N], A::Error> {
+                let mut values = [0.0; N];
+                for (index, slot) in values.iter_mut().enumerate() {
+                    *slot = seq
+                        .next_element()?
+                        .ok_or_else(|| A::Error::invalid_length(index, &self))?;
+                }
+                if seq.next_element::<f64>()?.is_some() {
+                    return Err(A::Error::invalid_length(N + 1, &self));
+                }
+                Ok(values)
+            }
+        }
+
+        deserializer.deserialize_seq(ArrayVisitor::<N>)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_problems::*;
+    use super::*;
+
+    /// Integrates with `steps` equal DOPRI5 steps, bypassing the controller,
+    /// to measure the order of the fifth-order solution.
+    fn fixed_step_solution<const N: usize, S: OdeSystem<N>>(
+        system: &S,
+        y0: [f64; N],
+        t_end: f64,
+        steps: u32,
+    ) -> [f64; N] {
+        let h = t_end / f64::from(steps);
+        let mut y = y0;
+        let mut k1 = [0.0; N];
+        system.derivatives(0.0, &y, &mut k1).ok().unwrap();
+        let (mut y_new, mut k7, mut error, mut evaluations) = ([0.0; N], [0.0; N], [0.0; N], 0);
+        for index in 0..steps {
+            let t = f64::from(index) * h;
+            let t_new = if index + 1 == steps { t_end } else { t + h };
+            trial_step(
+                system,
+                t,
+                t_new,
+                h,
+                &y,
+                &k1,
+                &mut y_new,
+                &mut k7,
+                &mut error,
+                &mut evaluations,
+            )
+            .ok()
+            .unwrap();
+            y = y_new;
+            k1 = k7;
+        }
+        y
+    }
+
+    fn measured_order<const N: usize, S: OdeSystem<N>>(
+        system: &S,
+        y0: [f64; N],
+        t_end: f64,
+        exact: [f64; N],
+        steps: u32,
+    ) -> (f64, f64, f64) {
+        let coarse = max_error(&fixed_step_solution(system, y0, t_end, steps), &exact);
+        let fine = max_error(&fixed_step_solution(system, y0, t_end, 2 * steps), &exact);
+        ((coarse / fine).log2(), coarse, fine)
+    }
+
+    #[test]
+    fn fixed_step_order_is_five() {
+        let (order, coarse, fine) =
+            measured_order(&Oscillator, [0.0, 1.0], 10.0, oscillator_exact(10.0), 100);
+        println!("oscillator: errors {coarse:e} -> {fine:e}, order {order:.3}");
+        assert!((order - 5.0).abs() < 0.3, "oscillator order {order}");
+
+        let initial = kepler_initial(0.5);
+        let (order, coarse, fine) = measured_order(&Kepler, initial, KEPLER_PERIOD, initial, 400);
+        println!("kepler e=0.5: errors {coarse:e} -> {fine:e}, order {order:.3}");
+        assert!((order - 5.0).abs() < 0.3, "kepler order {order}");
+
+        // Scalar autonomous problems have a small h^5 error constant, so
+        // this one reaches the asymptotic regime only at ~80 steps.
+        let (order, coarse, fine) =
+            measured_order(&Logistic, [0.1], 10.0, logistic_exact(10.0), 80);
+        println!("logistic: errors {coarse:e} -> {fine:e}, order {order:.3}");
+        assert!((order - 5.0).abs() < 0.3, "logistic order {order}");
+    }
+
+    /// Global error and step count of one adaptive call at `rtol = atol = tol`.
+    fn adaptive_run<const N: usize, S: OdeSystem<N>>(
+        system: &S,
+        y0: [f64; N],
+        t_end: f64,
+        exact: [f64; N],
+        tol: f64,
+    ) -> (f64, u64) {
+        let mut solver = DormandPrince45::new(tol, [tol; N], f64::INFINITY);
+        let mut y = y0;
+        solver.advance(system, 0.0, &mut y, t_end).ok().unwrap();
+        (max_error(&y, &exact), solver.statistics().accepted_steps)
+    }
+
+    /// Checks error against tolerance (`error <= bound * tol`), that error
+    /// falls by at least 30 per factor 100 in tolerance, and that steps fall
+    /// as the tolerance loosens.
+    fn check_tolerance_proportionality(name: &str, runs: &[(f64, f64, u64)], bound: f64) {
+        for &(tol, error, steps) in runs {
+            println!(
+                "{name}: tol {tol:e} error {error:e} ({:.2} tol) steps {steps}",
+                error / tol
+            );
+            assert!(error <= bound * tol, "{name}: error {error} at tol {tol}");
+        }
+        for pair in runs.windows(2) {
+            let (loose, tight) = (pair[0], pair[1]);
+            assert!(
+                tight.1 < loose.1 / 30.0,
+                "{name}: error did not fall: {pair:?}"
+            );
+            assert!(loose.2 < tight.2, "{name}: steps did not fall: {pair:?}");
+        }
+    }
+
+    const TOLERANCES: [f64; 4] = [1e-4, 1e-6, 1e-8, 1e-10];
+
+    #[test]
+    fn adaptive_error_follows_tolerance() {
+        let runs: Vec<_> = TOLERANCES
+            .iter()
+            .map(|&tol| {
+                let (error, steps) =
+                    adaptive_run(&Oscillator, [0.0, 1.0], 10.0, oscillator_exact(10.0), tol);
+                (tol, error, steps)
+            })
+            .collect();
+        check_tolerance_proportionality("oscillator", &runs, 10.0);
+
+        let runs: Vec<_> = TOLERANCES
+            .iter()
+            .map(|&tol| {
+                let (error, steps) = adaptive_run(&Riccati, [1.0], 10.0, riccati_exact(10.0), tol);
+                (tol, error, steps)
+            })
+            .collect();
+        check_tolerance_proportionality("riccati", &runs, 10.0);
+
+        // One Kepler orbit at e = 0.5 amplifies local errors made at the
+        // pericentre into a phase error of roughly 100 times their size
+        // (period sensitivity to energy), hence the wider bound.
+        let initial = kepler_initial(0.5);
+        let runs: Vec<_> = TOLERANCES
+            .iter()
+            .map(|&tol| {
+                let (error, steps) = adaptive_run(&Kepler, initial, KEPLER_PERIOD, initial, tol);
+                (tol, error, steps)
+            })
+            .collect();
+        check_tolerance_proportionality("kepler", &runs, 500.0);
+    }
+
+    #[test]
+    fn lands_exactly_on_irregular_end_times() {
+        let system = Recording::new(Kepler);
+        let initial = kepler_initial(0.5);
+        let mut solver = DormandPrince45::new(1e-9, [1e-9; 4], f64::INFINITY);
+        let mut steps = IrregularSteps::new(7, 1e-4, 0.3);
+        let mut y = initial;
+        let mut t = 0.0;
+        let mut calls = 0;
+        while t < KEPLER_PERIOD {
+            let t_end = (t + steps.next_step()).min(KEPLER_PERIOD);
+            solver.advance(&system, t, &mut y, t_end).unwrap();
+            // FSAL: the last stage is f(t_end, y(t_end)), so the latest time
+            // evaluated is the end time, bit for bit, and never beyond it.
+            assert_eq!(system.latest_time.get().to_bits(), t_end.to_bits());
+            t = t_end;
+            calls += 1;
+        }
+        let error = max_error(&y, &initial);
+        println!("{calls} calls, error {error:e}, {:?}", solver.statistics());
+        assert!(calls > 30);
+        assert!(error < 500.0 * 1e-9, "error {error}");
+    }
+
+    #[test]
+    fn step_proposal_survives_communication_points() {
+        let tol = 1e-10;
+        let mut one_call = DormandPrince45::new(tol, [tol; 2], f64::INFINITY);
+        let mut y = [0.0, 1.0];
+        one_call.advance(&Oscillator, 0.0, &mut y, 10.0).unwrap();
+        let single = one_call.statistics().accepted_steps;
+
+        let calls: u32 = 20;
+        let mut many_calls = DormandPrince45::new(tol, [tol; 2], f64::INFINITY);
+        let mut y = [0.0, 1.0];
+        for index in 0..calls {
+            let t_start = f64::from(index) * 0.5;
+            let t_end = f64::from(index + 1) * 0.5;
+            many_calls
+                .advance(&Oscillator, t_start, &mut y, t_end)
+                .unwrap();
+        }
+        let split = many_calls.statistics().accepted_steps;
+        println!("one call: {single} steps; {calls} calls: {split} steps");
+        // At most one extra (landing) step per call.
+        assert!(split <= single + u64::from(calls), "{split} vs {single}");
+        assert!(max_error(&y, &oscillator_exact(10.0)) < 10.0 * tol);
+
+        // A very short call does not shrink the proposal to its length.
+        let proposal = many_calls.step_proposal().unwrap();
+        many_calls
+            .advance(&Oscillator, 10.0, &mut y, 10.0 + 1e-6)
+            .unwrap();
+        let after = many_calls.step_proposal().unwrap();
+        println!("proposal before short call {proposal:e}, after {after:e}");
+        assert!(after >= proposal, "{after} < {proposal}");
+    }
+
+    #[test]
+    fn statistics_count_every_evaluation() {
+        let mut solver = DormandPrince45::new(1e-6, [1e-6; 4], f64::INFINITY);
+        let mut y = kepler_initial(0.5);
+        solver.advance(&Kepler, 0.0, &mut y, 1.0).unwrap();
+        let first = solver.statistics();
+        // One fresh first stage, one initial-step probe, six per trial step.
+        assert_eq!(
+            first.rhs_evaluations,
+            2 + 6 * (first.accepted_steps + first.rejected_steps)
+        );
+        solver.advance(&Kepler, 1.0, &mut y, 2.0).unwrap();
+        let second = solver.statistics();
+        let trials = second.accepted_steps + second.rejected_steps
+            - first.accepted_steps
+            - first.rejected_steps;
+        // No probe on the second call: the proposal is known.
+        assert_eq!(
+            second.rhs_evaluations - first.rhs_evaluations,
+            1 + 6 * trials
+        );
+        assert!(trials > 0);
+    }
+
+    #[test]
+    fn refused_state_reports_last_accepted_time() {
+        let threshold = 0.9;
+        let system = LimitedOscillator { threshold };
+        let mut solver = DormandPrince45::new(1e-8, [1e-8; 2], f64::INFINITY);
+        let mut y = [0.0, 1.0];
+        let result = solver.advance(&system, 0.0, &mut y, 2.0);
+        let crossing = threshold.asin();
+        let Err(SolverError::Rhs { time, error }) = result else {
+            panic!("expected a right-hand-side error, got {result:?}");
+        };
+        println!(
+            "stopped at {time} (crossing {crossing}), y {y:?}, {:?}, proposal {:?}",
+            solver.statistics(),
+            solver.step_proposal()
+        );
+        assert_eq!(error, "out of range");
+        // The numerical crossing differs from the exact one by the global
+        // error (~1e-8); the integrator closes in on it to ~1e-13.
+        assert!((time - crossing).abs() < 1e-6, "time {time}");
+        assert!(y[0] <= threshold && threshold - y[0] < 1e-9, "y {y:?}");
+        assert!(max_error(&y, &oscillator_exact(time)) < 1e-7, "y {y:?}");
+        assert!(solver.statistics().rejected_steps > 0);
+        // The proposal is the one after the last accepted step, not the
+        // shrunken trial that gave up.
+        let proposal = solver.step_proposal().unwrap();
+        assert!(proposal >= solver.effective_min_step(time), "{proposal}");
+
+        // The state reported is usable: continuing below the limit works.
+        let mut solver_from_failure = solver.clone();
+        let mut y_continued = y;
+        let unlimited = solver_from_failure.advance(&Oscillator, time, &mut y_continued, 2.0);
+        assert!(unlimited.is_ok());
+        assert!(max_error(&y_continued, &oscillator_exact(2.0)) < 1e-6);
+    }
+
+    #[test]
+    fn configured_min_step_stops_earlier() {
+        let system = LimitedOscillator { threshold: 0.9 };
+        let mut solver = DormandPrince45::new(1e-8, [1e-8; 2], f64::INFINITY).with_min_step(1e-3);
+        let mut y = [0.0, 1.0];
+        let result = solver.advance(&system, 0.0, &mut y, 2.0);
+        let Err(SolverError::Rhs { time, .. }) = result else {
+            panic!("expected a right-hand-side error, got {result:?}");
+        };
+        let crossing = 0.9_f64.asin();
+        // Gave up once a step of 4e-3 (shrunk below 1e-3) still failed.
+        assert!(time < crossing && crossing - time < 1e-2, "time {time}");
+        assert!(crossing - time > 1e-6, "time {time}");
+    }
+
+    /// `y' = 1` for `y < 0.5`, NaN beyond: NaN must never be accepted.
+    struct NanBeyondHalf;
+
+    impl OdeSystem<1> for NanBeyondHalf {
+        type Error = ();
+        fn derivatives(&self, _t: f64, y: &[f64; 1], dydt: &mut [f64; 1]) -> Result<(), ()> {
+            dydt[0] = if y[0] < 0.5 { 1.0 } else { f64::NAN };
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn nan_is_rejected_not_accepted() {
+        let mut solver = DormandPrince45::new(1e-8, [1e-8; 1], f64::INFINITY);
+        let mut y = [0.0];
+        let result = solver.advance(&NanBeyondHalf, 0.0, &mut y, 1.0);
+        let Err(SolverError::NonFinite { time }) = result else {
+            panic!("expected NonFinite, got {result:?}");
+        };
+        assert!(y[0].is_finite() && y[0] < 0.5, "y {y:?}");
+        assert!((0.5 - time) < 1e-9 && time < 0.5, "time {time}");
+        assert!((y[0] - time).abs() < 1e-12);
+    }
+
+    /// `y' = y^2` from 1: blows up at `t = 1`.
+    struct BlowUp;
+
+    impl OdeSystem<1> for BlowUp {
+        type Error = ();
+        fn derivatives(&self, _t: f64, y: &[f64; 1], dydt: &mut [f64; 1]) -> Result<(), ()> {
+            dydt[0] = y[0] * y[0];
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn singularity_gives_an_error_near_it() {
+        let mut solver = DormandPrince45::new(1e-8, [1e-8; 1], f64::INFINITY);
+        let mut y = [1.0];
+        let result = solver.advance(&BlowUp, 0.0, &mut y, 2.0);
+        println!("{result:?}, y {y:?}, {:?}", solver.statistics());
+        let time = match result {
+            Err(SolverError::StepSizeTooSmall { time, step }) => {
+                assert!(step < solver.effective_min_step(time));
+                time
+            }
+            Err(SolverError::NonFinite { time }) => time,
+            other => panic!("expected a step-size error, got {other:?}"),
+        };
+        assert!((time - 1.0).abs() < 1e-6, "time {time}");
+        assert!(y[0].is_finite() && y[0] > 1e6, "y {y:?}");
+    }
+
+    #[test]
+    fn invalid_arguments_are_errors_and_leave_y() {
+        let mut solver = DormandPrince45::new(1e-6, [1e-6; 2], 1.0);
+        let mut y = [0.0, 1.0];
+        for (t_start, t_end) in [(1.0, 0.0), (f64::NAN, 1.0), (0.0, f64::INFINITY)] {
+            let result = solver.advance(&Oscillator, t_start, &mut y, t_end);
+            assert!(matches!(result, Err(SolverError::InvalidArguments(_))));
+        }
+        for mut broken in [
+            DormandPrince45::new(1e-6, [0.0; 2], 1.0),
+            DormandPrince45::new(-1.0, [1e-6; 2], 1.0),
+            DormandPrince45::new(1e-6, [1e-6; 2], 0.0),
+            DormandPrince45::new(1e-6, [1e-6; 2], 1.0).with_initial_step(f64::NAN),
+            DormandPrince45::new(1e-6, [1e-6; 2], 1.0).with_min_step(-1.0),
+        ] {
+            let result = broken.advance(&Oscillator, 0.0, &mut y, 1.0);
+            assert!(matches!(result, Err(SolverError::InvalidArguments(_))));
+        }
+        assert_eq!(y, [0.0, 1.0]);
+        assert_eq!(solver.statistics(), Statistics::default());
+        // An empty interval is a no-op without evaluations.
+        solver.advance(&Oscillator, 3.0, &mut y, 3.0).unwrap();
+        assert_eq!(y, [0.0, 1.0]);
+        assert_eq!(solver.statistics().rhs_evaluations, 0);
+    }
+
+    #[test]
+    fn landing_stretches_within_one_percent_but_not_past_max_step() {
+        let h = 0.01;
+        let steps_to = |max_step: f64, interval: f64| {
+            let mut solver = DormandPrince45::new(1e-3, [1e-3; 2], max_step).with_initial_step(h);
+            let mut y = [0.0, 1.0];
+            solver.advance(&Oscillator, 0.0, &mut y, interval).unwrap();
+            assert!(solver.step_proposal().unwrap() <= max_step);
+            assert_eq!(solver.statistics().rejected_steps, 0);
+            solver.statistics().accepted_steps
+        };
+        // Up to 1% more than the step: one stretched landing step.
+        assert_eq!(steps_to(f64::INFINITY, 1.005 * h), 1);
+        assert_eq!(steps_to(f64::INFINITY, 0.995 * h), 1);
+        // More than that: a full step, then the remainder.
+        assert_eq!(steps_to(f64::INFINITY, 1.02 * h), 2);
+        // Stretching would exceed max_step: two halves instead, no sliver.
+        assert_eq!(steps_to(h, 1.005 * h), 2);
+        assert!(steps_to(h, 1.0) >= 100);
+    }
+
+    #[test]
+    fn restored_copy_continues_bit_for_bit() {
+        let system = Kepler;
+        let mut original = DormandPrince45::new(1e-7, [1e-7; 4], 0.5).with_min_step(1e-12);
+        let mut y = kepler_initial(0.6);
+        let mut steps = IrregularSteps::new(42, 1e-3, 0.4);
+        let mut t = 0.0;
+        for _ in 0..20 {
+            let t_end = t + steps.next_step();
+            original.advance(&system, t, &mut y, t_end).unwrap();
+            t = t_end;
+        }
+        let bytes = postcard::to_stdvec(&original).unwrap();
+        let mut restored: DormandPrince45<4> = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(restored, original);
+        let mut y_restored = y;
+        let t_saved = t;
+
+        let mut end_times = Vec::new();
+        for _ in 0..30 {
+            let t_end = t + steps.next_step();
+            end_times.push(t_end);
+            original.advance(&system, t, &mut y, t_end).unwrap();
+            t = t_end;
+        }
+        let mut t = t_saved;
+        for &t_end in &end_times {
+            restored
+                .advance(&system, t, &mut y_restored, t_end)
+                .unwrap();
+            t = t_end;
+        }
+        assert_eq!(y.map(f64::to_bits), y_restored.map(f64::to_bits));
+        assert_eq!(restored, original);
+        assert_eq!(
+            postcard::to_stdvec(&restored).unwrap(),
+            postcard::to_stdvec(&original).unwrap()
+        );
+        assert!(original.statistics().accepted_steps > 50);
+    }
+
+    #[test]
+    fn deserializing_the_wrong_size_fails() {
+        let solver = DormandPrince45::new(1e-6, [1e-6; 4], 1.0);
+        let bytes = postcard::to_stdvec(&solver).unwrap();
+        assert!(postcard::from_bytes::<DormandPrince45<3>>(&bytes).is_err());
+        assert!(postcard::from_bytes::<DormandPrince45<5>>(&bytes).is_err());
+        let back: DormandPrince45<4> = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(back, solver);
+    }
+}

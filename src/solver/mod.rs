@@ -1,0 +1,93 @@
+//! Integrators for the isolator's equations of motion.
+//!
+//! Both methods work on a fixed-size state `[f64; N]` and a right-hand side
+//! that may refuse a state (a pose outside the mechanism's range). They are
+//! plain numerics: no FMI words, no knowledge of the model.
+//!
+//! - [`DormandPrince45`]: adaptive embedded Runge-Kutta 5(4) with FSAL and a
+//!   PI step-size controller. Its step-size proposal survives across calls to
+//!   [`Integrator::advance`], so communication points do not reset it, and it
+//!   lands exactly on the requested end time.
+//! - [`Rk4`]: the classical fixed-step fourth-order method the paper uses.
+
+mod dopri;
+mod rk4;
+#[cfg(test)]
+mod test_problems;
+
+pub use dopri::DormandPrince45;
+pub use rk4::Rk4;
+
+use serde::{Deserialize, Serialize};
+
+/// A system `dy/dt = f(t, y)` with a right-hand side that can fail.
+pub trait OdeSystem<const N: usize> {
+    /// Why the right-hand side could not be evaluated.
+    type Error;
+    /// Writes `f(t, y)` into `dydt`.
+    fn derivatives(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) -> Result<(), Self::Error>;
+}
+
+/// What went wrong while advancing.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolverError<E> {
+    /// The right-hand side refused a state on an accepted or mandatory step
+    /// (for the adaptive method: after shrinking the step to `min_step`).
+    Rhs {
+        /// Last accepted time, where `y` is; the refused trial states lie
+        /// within the step after it (for [`Rk4`]: the step that failed).
+        time: f64,
+        /// The system's own error.
+        error: E,
+    },
+    /// The adaptive method needed a step below its minimum to meet the tolerance.
+    StepSizeTooSmall {
+        /// Time reached.
+        time: f64,
+        /// Step size that would have been needed.
+        step: f64,
+    },
+    /// Non-finite state produced (only reachable through a broken right-hand
+    /// side that returns `Ok` with NaN or infinite derivatives).
+    NonFinite {
+        /// Time reached.
+        time: f64,
+    },
+    /// The call or the integrator's settings are unusable: `t_end < t_start`,
+    /// a non-finite time, a non-positive step or tolerance. Nothing was
+    /// evaluated and `y` is untouched.
+    InvalidArguments(&'static str),
+}
+
+/// Counters, for diagnostics and benchmarks.
+///
+/// They count work done, so unlike the rest of an integrator's state they
+/// also include the trials and evaluations of a call that ended in an error.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Statistics {
+    /// Accepted steps.
+    pub accepted_steps: u64,
+    /// Rejected steps (error too large or right-hand side refused).
+    pub rejected_steps: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+}
+
+/// The common interface of the integrators.
+pub trait Integrator<const N: usize> {
+    /// Advances `y` from `t_start` to exactly `t_end` (`t_end >= t_start`).
+    ///
+    /// On success `y` holds the state at `t_end`. On failure `y` holds the
+    /// state at the last accepted internal time, which the error reports, and
+    /// the integrator's own state is as it was after that last accepted step.
+    fn advance<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t_start: f64,
+        y: &mut [f64; N],
+        t_end: f64,
+    ) -> Result<(), SolverError<S::Error>>;
+
+    /// Counters since construction.
+    fn statistics(&self) -> Statistics;
+}
