@@ -97,8 +97,14 @@ mod tests {
                 let v = (p.displacement[axis] - m.displacement[axis]) / (2.0 * dt);
                 let a = (p.velocity[axis] - m.velocity[axis]) / (2.0 * dt);
                 let scale = s.amplitude[axis];
-                assert!((v - c.velocity[axis]).abs() < 1e-6 * scale * 200.0, "v at {t}");
-                assert!((a - c.acceleration[axis]).abs() < 1e-4 * scale * 4e4, "a at {t}");
+                assert!(
+                    (v - c.velocity[axis]).abs() < 1e-6 * scale * 200.0,
+                    "v at {t}"
+                );
+                assert!(
+                    (a - c.acceleration[axis]).abs() < 1e-4 * scale * 4e4,
+                    "a at {t}"
+                );
             }
         }
     }
@@ -109,8 +115,14 @@ mod tests {
         let before = s.at(60.0 - 1e-9);
         let after = s.at(60.0 + 1e-9);
         for axis in 0..3 {
-            assert!((before.displacement[axis] - after.displacement[axis]).abs() < 1e-9 * s.amplitude[axis] * 200.0);
-            assert!((before.velocity[axis] - after.velocity[axis]).abs() < 1e-6 * s.amplitude[axis] * 200.0);
+            assert!(
+                (before.displacement[axis] - after.displacement[axis]).abs()
+                    < 1e-9 * s.amplitude[axis] * 200.0
+            );
+            assert!(
+                (before.velocity[axis] - after.velocity[axis]).abs()
+                    < 1e-6 * s.amplitude[axis] * 200.0
+            );
         }
         // After the sweep the motion is a harmonic at the end frequency.
         let period = 1.0 / 30.0;
@@ -130,8 +142,13 @@ mod tests {
         let t = 0.0123;
         let expected = 1e-3 * (TAU * 10.0 * t).sin();
         assert!((s.at(t).displacement[1] - expected).abs() < 1e-15);
-        assert!((s.at(t + 3.7).displacement[1] - 1e-3 * (TAU * 10.0 * (t + 3.7)).sin()).abs() < 1e-12);
-        let off = Sweep { amplitude: [0.0; 3], ..s };
+        assert!(
+            (s.at(t + 3.7).displacement[1] - 1e-3 * (TAU * 10.0 * (t + 3.7)).sin()).abs() < 1e-12
+        );
+        let off = Sweep {
+            amplitude: [0.0; 3],
+            ..s
+        };
         assert_eq!(off.at(1.0), AxisMotion::default());
     }
 }

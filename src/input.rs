@@ -192,7 +192,13 @@ mod tests {
     fn quadratic_extrapolation_is_exact_for_quadratics_on_uneven_steps() {
         let f = |t: f64| 1.0 - 3.0 * t + 5.0 * t * t;
         let h = history(&[0.1, 0.25, 0.32], f);
-        let traj = BaseTrajectory::reconstruct(&h, [0.0; 3], VelocitySource::FromDisplacement, 2, &NO_DERIVATIVES);
+        let traj = BaseTrajectory::reconstruct(
+            &h,
+            [0.0; 3],
+            VelocitySource::FromDisplacement,
+            2,
+            &NO_DERIVATIVES,
+        );
         for t in [0.32, 0.35, 0.4] {
             let (pose, velocity, _) = traj.at(t);
             assert!((pose[0] - f(t)).abs() < 1e-12);
@@ -205,10 +211,22 @@ mod tests {
     fn order_is_lowered_until_enough_points_exist() {
         let f = |t: f64| 2.0 * t;
         let one = history(&[0.0], f);
-        let traj = BaseTrajectory::reconstruct(&one, [0.0; 3], VelocitySource::FromDisplacement, 2, &NO_DERIVATIVES);
+        let traj = BaseTrajectory::reconstruct(
+            &one,
+            [0.0; 3],
+            VelocitySource::FromDisplacement,
+            2,
+            &NO_DERIVATIVES,
+        );
         assert_eq!(traj.linear, [0.0; 3]);
         let two = history(&[0.0, 0.1], f);
-        let traj = BaseTrajectory::reconstruct(&two, [0.0; 3], VelocitySource::FromDisplacement, 2, &NO_DERIVATIVES);
+        let traj = BaseTrajectory::reconstruct(
+            &two,
+            [0.0; 3],
+            VelocitySource::FromDisplacement,
+            2,
+            &NO_DERIVATIVES,
+        );
         assert!((traj.linear[0] - 2.0).abs() < 1e-12 && traj.quadratic[0] == 0.0);
     }
 
@@ -219,13 +237,21 @@ mod tests {
             let mut errors = Vec::new();
             for h in [1e-2, 5e-3] {
                 let times = [1.0 - 2.0 * h, 1.0 - h, 1.0];
-                let traj =
-                    BaseTrajectory::reconstruct(&history(&times, f64::sin), [0.0; 3], VelocitySource::FromDisplacement, order, &NO_DERIVATIVES);
+                let traj = BaseTrajectory::reconstruct(
+                    &history(&times, f64::sin),
+                    [0.0; 3],
+                    VelocitySource::FromDisplacement,
+                    order,
+                    &NO_DERIVATIVES,
+                );
                 let (_, velocity, _) = traj.at(1.0 + 0.5 * h);
                 errors.push((velocity[0] - (1.0 + 0.5 * h).cos()).abs());
             }
             let measured = (errors[0] / errors[1]).log2();
-            assert!((measured - order as f64).abs() < 0.1, "order {order}: measured {measured}");
+            assert!(
+                (measured - order as f64).abs() < 0.1,
+                "order {order}: measured {measured}"
+            );
         }
     }
 
@@ -235,10 +261,22 @@ mod tests {
         let mut derivatives = NO_DERIVATIVES;
         derivatives[0][1] = Some(7.0);
         derivatives[1][1] = Some(4.0);
-        let traj = BaseTrajectory::reconstruct(&h, [0.0; 3], VelocitySource::FromDisplacement, 2, &derivatives);
+        let traj = BaseTrajectory::reconstruct(
+            &h,
+            [0.0; 3],
+            VelocitySource::FromDisplacement,
+            2,
+            &derivatives,
+        );
         assert_eq!(traj.linear[1], 7.0);
         assert_eq!(traj.quadratic[1], 2.0);
-        let traj = BaseTrajectory::reconstruct(&h, [0.5, 0.6, 0.7], VelocitySource::FromInputs, 2, &NO_DERIVATIVES);
+        let traj = BaseTrajectory::reconstruct(
+            &h,
+            [0.5, 0.6, 0.7],
+            VelocitySource::FromInputs,
+            2,
+            &NO_DERIVATIVES,
+        );
         assert_eq!(traj.linear, [0.5, 0.6, 0.7]);
         assert_eq!(traj.quadratic, [0.0; 3]);
     }

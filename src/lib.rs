@@ -16,7 +16,9 @@
 
 pub mod excitation;
 pub mod input;
+pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod simulation;
 pub mod solver;
 pub mod variables;

@@ -19,20 +19,36 @@ pub enum LogCategory {
 
 /// `(category, name in the XML, description)`, in declaration order.
 pub static LOG_CATEGORIES: [(LogCategory, &str, &str); 6] = [
-    (LogCategory::Events, "logEvents", "State transitions, initialization results and step summaries"),
+    (
+        LogCategory::Events,
+        "logEvents",
+        "State transitions, initialization results and step summaries",
+    ),
     (
         LogCategory::NonlinearSystems,
         "logNonlinearSystems",
         "Newton iterations of the static equilibrium",
     ),
-    (LogCategory::StatusWarning, "logStatusWarning", "Messages returned with status Warning"),
+    (
+        LogCategory::StatusWarning,
+        "logStatusWarning",
+        "Messages returned with status Warning",
+    ),
     (
         LogCategory::StatusDiscard,
         "logStatusDiscard",
         "Messages returned with status Discard (a step that left the mechanism's range)",
     ),
-    (LogCategory::StatusError, "logStatusError", "Messages returned with status Error"),
-    (LogCategory::StatusFatal, "logStatusFatal", "Messages returned with status Fatal"),
+    (
+        LogCategory::StatusError,
+        "logStatusError",
+        "Messages returned with status Error",
+    ),
+    (
+        LogCategory::StatusFatal,
+        "logStatusFatal",
+        "Messages returned with status Fatal",
+    ),
 ];
 
 /// FMI 2.0's catch-all category name, accepted by `fmi2SetDebugLogging`.

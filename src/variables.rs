@@ -42,7 +42,11 @@ pub static SOLVER_METHOD: EnumerationType = EnumerationType {
             1,
             "Adaptive embedded Runge-Kutta 5(4) with error control (default)",
         ),
-        ("RungeKutta4", 2, "Classical fixed-step Runge-Kutta 4, the paper's method"),
+        (
+            "RungeKutta4",
+            2,
+            "Classical fixed-step Runge-Kutta 4, the paper's method",
+        ),
     ],
 };
 
@@ -56,7 +60,11 @@ pub static VELOCITY_SOURCE: EnumerationType = EnumerationType {
             1,
             "Derived from the displacement inputs across communication points (default)",
         ),
-        ("FromInputs", 2, "Taken from the velocity inputs base.vx, base.vy, base.omega"),
+        (
+            "FromInputs",
+            2,
+            "Taken from the velocity inputs base.vx, base.vy, base.omega",
+        ),
     ],
 };
 
@@ -146,22 +154,118 @@ pub struct Unit {
 
 /// Every unit a variable uses.
 pub static UNITS: [Unit; 16] = [
-    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
-    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
-    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
-    Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0 },
-    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
-    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
-    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
-    Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
-    Unit { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1 },
-    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
-    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0 },
-    Unit { name: "J", kg: 1, m: 2, s: -2, rad: 0 },
-    Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1 },
-    Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1 },
-    Unit { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0 },
-    Unit { name: "Hz", kg: 0, m: 0, s: -1, rad: 0 },
+    Unit {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+    },
+    Unit {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+    },
+    Unit {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+    },
+    Unit {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "rad/s2",
+        kg: 0,
+        m: 0,
+        s: -2,
+        rad: 1,
+    },
+    Unit {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "J",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m/rad",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: -1,
+    },
+    Unit {
+        name: "N.m.s/rad",
+        kg: 1,
+        m: 2,
+        s: -1,
+        rad: -1,
+    },
+    Unit {
+        name: "N.s/m",
+        kg: 1,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
 ];
 
 macro_rules! variable_ids {
@@ -179,22 +283,83 @@ macro_rules! variable_ids {
 
 variable_ids!(
     Time,
-    L1, L2, L3, D0, H0, Alpha0, Beta0,
-    K1, K2, K3, C1, C2, C3, Cx, Cy, Ctheta,
-    Mass, Inertia, Gravity,
-    StartAtEquilibrium, Q0X, Q0Y, Q0Theta, Q0Vx, Q0Vy, Q0Omega,
-    ExcitationAmplitudeX, ExcitationAmplitudeY, ExcitationAmplitudeTheta,
-    ExcitationFStart, ExcitationFEnd, ExcitationDuration,
-    SolverMethod, SolverRelativeTolerance, SolverAbsoluteTolerance, SolverFixedStep, SolverMaxStep,
-    BaseVelocitySource, InputExtrapolationOrder,
-    BaseX, BaseY, BaseTheta, BaseVx, BaseVy, BaseOmega,
-    PlatformX, PlatformY, PlatformTheta, PlatformVx, PlatformVy, PlatformOmega,
-    PlatformAx, PlatformAy, PlatformAlpha,
-    DeflectionX, DeflectionY, DeflectionTheta, DeflectionCompression,
-    BaseFx, BaseFy, BaseTorque,
-    EnergyPotential, EnergyKinetic, EnergyDissipated, EnergyBaseWork,
-    Leg1Alpha, Leg1Beta, Leg1Gamma, Leg2Alpha, Leg2Beta, Leg2Gamma,
-    Leg3Alpha, Leg3Beta, Leg3Gamma, Leg4Alpha, Leg4Beta, Leg4Gamma,
+    L1,
+    L2,
+    L3,
+    D0,
+    H0,
+    Alpha0,
+    Beta0,
+    K1,
+    K2,
+    K3,
+    C1,
+    C2,
+    C3,
+    Cx,
+    Cy,
+    Ctheta,
+    Mass,
+    Inertia,
+    Gravity,
+    StartAtEquilibrium,
+    Q0X,
+    Q0Y,
+    Q0Theta,
+    Q0Vx,
+    Q0Vy,
+    Q0Omega,
+    ExcitationAmplitudeX,
+    ExcitationAmplitudeY,
+    ExcitationAmplitudeTheta,
+    ExcitationFStart,
+    ExcitationFEnd,
+    ExcitationDuration,
+    SolverMethod,
+    SolverRelativeTolerance,
+    SolverAbsoluteTolerance,
+    SolverFixedStep,
+    SolverMaxStep,
+    BaseVelocitySource,
+    InputExtrapolationOrder,
+    BaseX,
+    BaseY,
+    BaseTheta,
+    BaseVx,
+    BaseVy,
+    BaseOmega,
+    PlatformX,
+    PlatformY,
+    PlatformTheta,
+    PlatformVx,
+    PlatformVy,
+    PlatformOmega,
+    PlatformAx,
+    PlatformAy,
+    PlatformAlpha,
+    DeflectionX,
+    DeflectionY,
+    DeflectionTheta,
+    DeflectionCompression,
+    BaseFx,
+    BaseFy,
+    BaseTorque,
+    EnergyPotential,
+    EnergyKinetic,
+    EnergyDissipated,
+    EnergyBaseWork,
+    Leg1Alpha,
+    Leg1Beta,
+    Leg1Gamma,
+    Leg2Alpha,
+    Leg2Beta,
+    Leg2Gamma,
+    Leg3Alpha,
+    Leg3Beta,
+    Leg3Gamma,
+    Leg4Alpha,
+    Leg4Beta,
+    Leg4Gamma,
 );
 
 /// Number of variables.
@@ -253,15 +418,49 @@ const fn parameter(
     }
 }
 
-const fn fixed(id: Var, name: &'static str, start: f64, unit: &'static str, min: Option<f64>, description: &'static str) -> Variable {
-    parameter(id, name, Variability::Fixed, start, Some(unit), min, description)
+const fn fixed(
+    id: Var,
+    name: &'static str,
+    start: f64,
+    unit: &'static str,
+    min: Option<f64>,
+    description: &'static str,
+) -> Variable {
+    parameter(
+        id,
+        name,
+        Variability::Fixed,
+        start,
+        Some(unit),
+        min,
+        description,
+    )
 }
 
-const fn tunable(id: Var, name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Variable {
-    parameter(id, name, Variability::Tunable, start, Some(unit), Some(0.0), description)
+const fn tunable(
+    id: Var,
+    name: &'static str,
+    start: f64,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    parameter(
+        id,
+        name,
+        Variability::Tunable,
+        start,
+        Some(unit),
+        Some(0.0),
+        description,
+    )
 }
 
-const fn input(id: Var, name: &'static str, unit: &'static str, description: &'static str) -> Variable {
+const fn input(
+    id: Var,
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
     Variable {
         causality: Causality::Input,
         start: Some(0.0),
@@ -270,7 +469,13 @@ const fn input(id: Var, name: &'static str, unit: &'static str, description: &'s
     }
 }
 
-const fn output(id: Var, name: &'static str, unit: Option<&'static str>, feedthrough: Feedthrough, description: &'static str) -> Variable {
+const fn output(
+    id: Var,
+    name: &'static str,
+    unit: Option<&'static str>,
+    feedthrough: Feedthrough,
+    description: &'static str,
+) -> Variable {
     Variable {
         causality: Causality::Output,
         unit,
@@ -460,7 +665,11 @@ mod tests {
     fn every_unit_used_is_defined_and_every_parameter_and_input_has_a_start() {
         for v in &VARIABLES {
             if let Some(unit) = v.unit {
-                assert!(UNITS.iter().any(|u| u.name == unit), "{}: unit {unit}", v.name);
+                assert!(
+                    UNITS.iter().any(|u| u.name == unit),
+                    "{}: unit {unit}",
+                    v.name
+                );
             }
             let needs_start = matches!(v.causality, Causality::Parameter | Causality::Input);
             assert_eq!(v.start.is_some(), needs_start, "{}", v.name);
@@ -552,7 +761,8 @@ pub fn initial_dependencies(output: Var) -> Vec<Var> {
     let pose: Vec<Var> = [GEOMETRY, STIFFNESS, LOAD, START_POSE, BASE_POSE].concat();
     let velocity: Vec<Var> = [&pose[..], START_VELOCITY, BASE_VELOCITY, BASE_RATE].concat();
     let mut vars = match output {
-        PlatformX | PlatformY | PlatformTheta | DeflectionX | DeflectionY | DeflectionTheta | EnergyPotential => pose,
+        PlatformX | PlatformY | PlatformTheta | DeflectionX | DeflectionY | DeflectionTheta
+        | EnergyPotential => pose,
         DeflectionCompression => [&pose[..], &[H0]].concat(),
         PlatformVx | PlatformVy | PlatformOmega => velocity,
         EnergyKinetic => [&velocity[..], &[Inertia]].concat(),
@@ -587,7 +797,8 @@ pub fn instantiation_token() -> &'static str {
             ));
         }
         let hash = |seed: u64| {
-            text.bytes().fold(seed, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100000001b3))
+            text.bytes()
+                .fold(seed, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100000001b3))
         };
         let (a, b) = (hash(0xcbf29ce484222325), hash(0x84222325cbf29ce4));
         format!(

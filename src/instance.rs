@@ -1,0 +1,1093 @@
+//! The version-neutral FMU instance: parameters, inputs, outputs, stepping,
+//! FMU state and the state machine. The FMI 2.0 and 3.0 layers only translate
+//! C calls into these methods; every rule that both versions share lives here.
+
+use crate::excitation::Sweep;
+use crate::input::{InputDerivatives, VelocitySource};
+use crate::logging::LogCategory;
+use crate::model::{Isolator, Parameters};
+use crate::simulation::{BaseInputs, BaseSettings, Simulation, Solver, StartCondition, STATE_SIZE};
+use crate::solver::{DormandPrince45, Rk4};
+use crate::variables::{
+    by_vr, Causality, ValueType, Var, Variability, Variable, VARIABLES, VARIABLE_COUNT,
+};
+use serde::{Deserialize, Serialize};
+
+/// Status of a call, ordered by severity (as in FMI).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    /// All well.
+    Ok,
+    /// Done, but something deserves attention.
+    Warning,
+    /// The step could not be completed; the master may retry from a saved state.
+    Discard,
+    /// The call failed; the instance is in its error state.
+    Error,
+    /// The instance is unusable.
+    Fatal,
+}
+
+/// Where the instance is in the FMI life cycle. The FMI layers decide which
+/// calls each mode allows; the names follow FMI 2.0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// After instantiation or reset.
+    Instantiated,
+    /// Between enter and exit of initialization.
+    InitializationMode,
+    /// Initialized and ready for a step (FMI 2.0 stepComplete, FMI 3.0 Step Mode).
+    StepMode,
+    /// The last step returned Discard (FMI 2.0 stepFailed).
+    StepFailed,
+    /// After terminate.
+    Terminated,
+    /// A call returned Error.
+    Error,
+}
+
+impl Mode {
+    /// Bit for [`ModeSet`].
+    pub const fn bit(self) -> u8 {
+        1 << (self as u8)
+    }
+}
+
+/// A set of modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ModeSet(pub u8);
+
+impl ModeSet {
+    /// Builds a set from modes.
+    pub const fn of(modes: &[Mode]) -> Self {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < modes.len() {
+            bits |= modes[i].bit();
+            i += 1;
+        }
+        Self(bits)
+    }
+    /// Every mode.
+    pub const ANY: ModeSet = ModeSet(0xff);
+    /// Whether `mode` is in the set.
+    pub const fn contains(self, mode: Mode) -> bool {
+        self.0 & mode.bit() != 0
+    }
+}
+
+/// Receives the instance's log messages (the importer's callback, wrapped by
+/// the FMI layer).
+pub trait LogSink {
+    /// Delivers one message.
+    fn log(&self, status: Status, category: &str, message: &str);
+}
+
+/// The part of the instance that an FMU state captures.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Core {
+    mode: Mode,
+    /// Every variable's value by index (booleans 0/1, enumerations their value).
+    values: Vec<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    master_tolerance: Option<f64>,
+    simulation: Option<Simulation>,
+    /// Whether `values` holds the outputs for the current time and inputs.
+    outputs_current: bool,
+    /// Whether base inputs were set since the simulation last took them.
+    inputs_pending: bool,
+    /// Input derivatives sent for the next step (FMI 2.0).
+    derivatives: InputDerivatives,
+    /// End of the last successful communication step (or the good part of a discarded one).
+    last_successful_time: f64,
+    /// Set when a step left the mechanism's range: the FMU cannot go on from here.
+    range_left: bool,
+}
+
+impl Core {
+    fn new() -> Self {
+        let mut values = vec![0.0; VARIABLE_COUNT];
+        for variable in &VARIABLES {
+            if let Some(start) = variable.start {
+                values[variable.id.index()] = start;
+            }
+        }
+        Self {
+            mode: Mode::Instantiated,
+            values,
+            start_time: 0.0,
+            stop_time: None,
+            master_tolerance: None,
+            simulation: None,
+            outputs_current: false,
+            inputs_pending: true,
+            derivatives: [[None; 6]; 2],
+            last_successful_time: 0.0,
+            range_left: false,
+        }
+    }
+}
+
+/// A saved FMU state.
+pub type SavedState = Core;
+
+/// Magic bytes and format version at the head of a serialized FMU state.
+const STATE_MAGIC: &[u8; 8] = b"CISOSTv1";
+
+/// What an FMI layer asks a step to do when it cannot be completed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DiscardPolicy {
+    /// Keep the state at the last good time (FMI 2.0: the master reads it, then restores).
+    KeepPartialStep,
+    /// Restore the state at the start of the step (FMI 3.0: "the FMU is in the same state as before the call").
+    RollBack,
+}
+
+/// The outcome of a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepResult {
+    /// Status to return.
+    pub status: Status,
+    /// The last good time (end of the step on success).
+    pub last_successful_time: f64,
+}
+
+/// One FMU instance.
+pub struct Instance {
+    name: String,
+    sink: Option<Box<dyn LogSink>>,
+    logging_on: bool,
+    /// Messages with status Warning and worse reach the sink even with logging off (FMI 2.0 practice).
+    always_log_problems: bool,
+    enabled_categories: u32,
+    /// The FMI function being executed, for messages.
+    function: &'static str,
+    core: Core,
+}
+
+fn type_name(value_type: ValueType) -> &'static str {
+    match value_type {
+        ValueType::Real => "Real",
+        ValueType::Integer => "Integer",
+        ValueType::Boolean => "Boolean",
+        ValueType::Enumeration(_) => "Enumeration",
+    }
+}
+
+/// Which value type a get/set call handles (the FMI layer maps its functions onto these).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Access {
+    /// fmi2Get/SetReal, fmi3Get/SetFloat64.
+    Real,
+    /// fmi2Get/SetInteger (Integer and Enumeration in FMI 2.0).
+    Fmi2Integer,
+    /// fmi3Get/SetInt32 (Integer).
+    Int32,
+    /// fmi3Get/SetInt64 (Enumeration).
+    Int64,
+    /// Boolean.
+    Boolean,
+}
+
+impl Access {
+    fn accepts(self, value_type: ValueType) -> bool {
+        matches!(
+            (self, value_type),
+            (Access::Real, ValueType::Real)
+                | (
+                    Access::Fmi2Integer,
+                    ValueType::Integer | ValueType::Enumeration(_)
+                )
+                | (Access::Int32, ValueType::Integer)
+                | (Access::Int64, ValueType::Enumeration(_))
+                | (Access::Boolean, ValueType::Boolean)
+        )
+    }
+}
+
+impl Instance {
+    /// A new instance in mode Instantiated with all start values.
+    pub fn new(
+        name: &str,
+        sink: Option<Box<dyn LogSink>>,
+        logging_on: bool,
+        always_log_problems: bool,
+    ) -> Self {
+        Self {
+            name: name.to_string(),
+            sink,
+            logging_on,
+            always_log_problems,
+            enabled_categories: if logging_on { u32::MAX } else { 0 },
+            function: "",
+            core: Core::new(),
+        }
+    }
+
+    /// Instance name given at instantiation.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Current mode.
+    pub fn mode(&self) -> Mode {
+        self.core.mode
+    }
+
+    /// Names the FMI function being executed (prefix of messages).
+    pub fn enter(&mut self, function: &'static str) {
+        self.function = function;
+    }
+
+    /// Logs `message` in `category` if the category is enabled.
+    pub fn log(&self, status: Status, category: LogCategory, message: &str) {
+        let Some(sink) = &self.sink else { return };
+        let problem = status >= Status::Warning;
+        let enabled = self.logging_on && self.enabled_categories & category.bit() != 0;
+        if enabled || (problem && self.always_log_problems) {
+            let text = if self.function.is_empty() {
+                message.to_string()
+            } else {
+                format!("{}: {}", self.function, message)
+            };
+            sink.log(status, category.name(), &text);
+        }
+    }
+
+    /// Logs an error and moves to the error mode.
+    pub fn fail(&mut self, message: &str) -> Status {
+        self.log(Status::Error, LogCategory::StatusError, message);
+        self.core.mode = Mode::Error;
+        Status::Error
+    }
+
+    /// Logs an error for a call the state machine forbids. Per FMI, an illegal
+    /// call is an error like any other.
+    pub fn check_mode(&mut self, allowed: ModeSet) -> Result<(), Status> {
+        if allowed.contains(self.core.mode) {
+            Ok(())
+        } else {
+            let mode = self.core.mode;
+            Err(self.fail(&format!(
+                "not allowed in mode {mode:?} (illegal call sequence)"
+            )))
+        }
+    }
+
+    /// Switches debug logging. `categories` empty means all.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.logging_on = on;
+            self.enabled_categories = if on { u32::MAX } else { 0 };
+            return Status::Ok;
+        }
+        let mut mask = 0;
+        for name in categories {
+            if *name == crate::logging::LOG_ALL {
+                mask = u32::MAX;
+            } else if let Some(category) = LogCategory::from_name(name) {
+                mask |= category.bit();
+            } else {
+                let known: Vec<&str> = crate::logging::LOG_CATEGORIES
+                    .iter()
+                    .map(|(_, n, _)| *n)
+                    .collect();
+                return self.fail(&format!(
+                    "unknown log category \"{name}\" (known: {})",
+                    known.join(", ")
+                ));
+            }
+        }
+        if on {
+            self.logging_on = true;
+            self.enabled_categories |= mask;
+        } else {
+            self.enabled_categories &= !mask;
+        }
+        Status::Ok
+    }
+
+    /// Records the experiment setup (FMI 2.0 fmi2SetupExperiment; FMI 3.0 enter-initialization arguments).
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        if !start_time.is_finite() {
+            return self.fail(&format!("start time {start_time} is not finite"));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop >= start_time) {
+                return self.fail(&format!(
+                    "stop time {stop} is before the start time {start_time}"
+                ));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol > 0.0 && tol.is_finite()) {
+                return self.fail(&format!("tolerance {tol} must be finite and positive"));
+            }
+        }
+        self.core.start_time = start_time;
+        self.core.stop_time = stop_time;
+        self.core.master_tolerance = tolerance;
+        self.core.last_successful_time = start_time;
+        self.core.outputs_current = false;
+        Status::Ok
+    }
+
+    /// Enters initialization mode.
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.core.mode = Mode::InitializationMode;
+        self.core.simulation = None;
+        self.core.outputs_current = false;
+        self.log(
+            Status::Ok,
+            LogCategory::Events,
+            "entered initialization mode",
+        );
+        Status::Ok
+    }
+
+    /// Leaves initialization mode: validates everything and starts the simulation.
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(status) = self.ensure_simulation() {
+            return status;
+        }
+        self.core.mode = Mode::StepMode;
+        self.core.last_successful_time = self.core.start_time;
+        if let Err(status) = self.ensure_outputs() {
+            return status;
+        }
+        let q = [
+            self.value(Var::DeflectionX),
+            self.value(Var::DeflectionY),
+            self.value(Var::DeflectionTheta),
+        ];
+        self.log(
+            Status::Ok,
+            LogCategory::Events,
+            &format!(
+                "initialized at t = {}: relative pose ({:.9e} m, {:.9e} m, {:.9e} rad), compression {:.6}",
+                self.core.start_time,
+                q[0],
+                q[1],
+                q[2],
+                self.value(Var::DeflectionCompression)
+            ),
+        );
+        Status::Ok
+    }
+
+    /// Terminates.
+    pub fn terminate(&mut self) -> Status {
+        self.core.mode = Mode::Terminated;
+        if let Some(simulation) = &self.core.simulation {
+            let stats = simulation.solver.statistics();
+            self.log(
+                Status::Ok,
+                LogCategory::Events,
+                &format!(
+                    "terminated at t = {}: {} accepted and {} rejected internal steps, {} right-hand-side evaluations",
+                    simulation.time, stats.accepted_steps, stats.rejected_steps, stats.rhs_evaluations
+                ),
+            );
+        }
+        Status::Ok
+    }
+
+    /// Back to mode Instantiated with all start values, as if newly instantiated.
+    pub fn reset(&mut self) -> Status {
+        self.core = Core::new();
+        self.log(Status::Ok, LogCategory::Events, "reset");
+        Status::Ok
+    }
+
+    #[inline]
+    fn value(&self, var: Var) -> f64 {
+        self.core.values[var.index()]
+    }
+
+    fn lookup(&mut self, vr: u32, access: Access) -> Result<&'static Variable, Status> {
+        let Some(variable) = by_vr(vr) else {
+            return Err(self.fail(&format!(
+                "unknown value reference {vr} (valid: 0 to {})",
+                VARIABLE_COUNT - 1
+            )));
+        };
+        if !access.accepts(variable.value_type) {
+            return Err(self.fail(&format!(
+                "variable {} (value reference {vr}) is of type {}, not accessible as {access:?}",
+                variable.name,
+                type_name(variable.value_type)
+            )));
+        }
+        Ok(variable)
+    }
+
+    /// Reads values. `read` receives the variable and its stored value.
+    pub fn get<T>(
+        &mut self,
+        vrs: &[u32],
+        access: Access,
+        out: &mut [T],
+        convert: impl Fn(f64) -> T,
+    ) -> Status {
+        if vrs.len() != out.len() {
+            return self.fail(&format!(
+                "{} value references but room for {} values",
+                vrs.len(),
+                out.len()
+            ));
+        }
+        for &vr in vrs {
+            if let Err(status) = self.lookup(vr, access) {
+                return status;
+            }
+        }
+        let needs_outputs = vrs.iter().any(|&vr| {
+            by_vr(vr).is_some_and(|v| {
+                matches!(
+                    v.causality,
+                    Causality::Output | Causality::Local | Causality::Independent
+                )
+            })
+        });
+        if needs_outputs {
+            if let Err(status) = self.ensure_outputs() {
+                return status;
+            }
+        }
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            *slot = convert(self.core.values[vr as usize]);
+        }
+        Status::Ok
+    }
+
+    /// Writes values after checking each (nothing is written unless all are valid).
+    pub fn set(&mut self, vrs: &[u32], access: Access, values: &[f64]) -> Status {
+        if vrs.len() != values.len() {
+            return self.fail(&format!(
+                "{} value references but {} values",
+                vrs.len(),
+                values.len()
+            ));
+        }
+        let mode = self.core.mode;
+        let mut tunable_changed = false;
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let variable = match self.lookup(vr, access) {
+                Ok(variable) => variable,
+                Err(status) => return status,
+            };
+            if let Err(message) = settable(variable, mode) {
+                return self.fail(&message);
+            }
+            if let Err(message) = check_value(variable, value) {
+                return self.fail(&message);
+            }
+            tunable_changed |= variable.causality == Causality::Parameter && mode == Mode::StepMode;
+        }
+        let previous = self.core.values.clone();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let variable = &VARIABLES[vr as usize];
+            self.core.values[vr as usize] = value;
+            match variable.causality {
+                Causality::Input => self.core.inputs_pending = true,
+                Causality::Parameter if mode != Mode::StepMode => self.core.simulation = None,
+                _ => {}
+            }
+        }
+        if tunable_changed {
+            // Tunable parameters take effect from the next step; refuse values the physics cannot use.
+            let parameters = parameters_from(&self.core.values);
+            match Isolator::new(parameters) {
+                Ok(isolator) => {
+                    if let Some(simulation) = &mut self.core.simulation {
+                        simulation.isolator = isolator;
+                    }
+                }
+                Err(error) => {
+                    self.core.values = previous;
+                    return self.fail(&error.to_string());
+                }
+            }
+        }
+        self.core.outputs_current = false;
+        Status::Ok
+    }
+
+    /// Input derivatives for the next step (FMI 2.0 fmi2SetRealInputDerivatives).
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
+        if vrs.len() != orders.len() || vrs.len() != values.len() {
+            return self.fail("value references, orders and values differ in length");
+        }
+        let mut updates = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let variable = match self.lookup(vr, Access::Real) {
+                Ok(variable) => variable,
+                Err(status) => return status,
+            };
+            if variable.causality != Causality::Input {
+                return self.fail(&format!(
+                    "{} is not an input; derivatives can only be set for inputs",
+                    variable.name
+                ));
+            }
+            if !(1..=2).contains(&order) {
+                return self.fail(&format!(
+                    "derivative order {order} for {} is not supported (1 or 2)",
+                    variable.name
+                ));
+            }
+            if !value.is_finite() {
+                return self.fail(&format!(
+                    "derivative of order {order} for {} is {value}",
+                    variable.name
+                ));
+            }
+            let input_index = vr as usize - Var::BaseX.index();
+            updates.push((order as usize - 1, input_index, value));
+        }
+        for (order, input, value) in updates {
+            self.core.derivatives[order][input] = Some(value);
+        }
+        self.core.inputs_pending = true;
+        self.core.outputs_current = false;
+        Status::Ok
+    }
+
+    /// Output derivatives at the current time: platform pose orders 1 and 2,
+    /// platform velocity order 1.
+    pub fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Status {
+        if vrs.len() != orders.len() || vrs.len() != out.len() {
+            return self.fail("value references, orders and values differ in length");
+        }
+        if let Err(status) = self.ensure_outputs() {
+            return status;
+        }
+        for ((&vr, &order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let variable = match self.lookup(vr, Access::Real) {
+                Ok(variable) => variable,
+                Err(status) => return status,
+            };
+            let source = match (variable.id, order) {
+                (Var::PlatformX, 1) => Var::PlatformVx,
+                (Var::PlatformY, 1) => Var::PlatformVy,
+                (Var::PlatformTheta, 1) => Var::PlatformOmega,
+                (Var::PlatformX, 2) | (Var::PlatformVx, 1) => Var::PlatformAx,
+                (Var::PlatformY, 2) | (Var::PlatformVy, 1) => Var::PlatformAy,
+                (Var::PlatformTheta, 2) | (Var::PlatformOmega, 1) => Var::PlatformAlpha,
+                _ => {
+                    return self.fail(&format!(
+                        "no derivative of order {order} for {}: derivatives are provided for platform.x, \
+                         platform.y, platform.theta (orders 1 and 2) and platform.vx, platform.vy, \
+                         platform.omega (order 1)",
+                        variable.name
+                    ))
+                }
+            };
+            *slot = self.value(source);
+        }
+        Status::Ok
+    }
+
+    /// Advances from `current_time` by `step` (FMI doStep).
+    pub fn do_step(&mut self, current_time: f64, step: f64, policy: DiscardPolicy) -> StepResult {
+        let time = self
+            .core
+            .simulation
+            .as_ref()
+            .map_or(self.core.start_time, |s| s.time);
+        let fail = |instance: &mut Self, message: String| StepResult {
+            status: instance.fail(&message),
+            last_successful_time: time,
+        };
+        if !(step > 0.0 && step.is_finite()) {
+            return fail(
+                self,
+                format!("communication step size {step} must be finite and positive"),
+            );
+        }
+        if !current_time.is_finite() {
+            return fail(
+                self,
+                format!("communication point {current_time} is not finite"),
+            );
+        }
+        let tolerance = 1e-9 * time.abs().max(1.0);
+        if (current_time - time).abs() > tolerance {
+            return fail(
+                self,
+                format!("communication point {current_time} is not the FMU's current time {time}"),
+            );
+        }
+        let end = current_time + step;
+        if let Some(stop) = self.core.stop_time {
+            if end > stop + 1e-9 * stop.abs().max(1.0) {
+                return fail(
+                    self,
+                    format!("step to {end} goes past the stop time {stop}"),
+                );
+            }
+        }
+        if !(end > time) {
+            return fail(self, format!("step of {step} s from {time} does not advance time (too small for its magnitude)"));
+        }
+        if let Err(status) = self.take_inputs() {
+            return StepResult {
+                status,
+                last_successful_time: time,
+            };
+        }
+        let saved = match policy {
+            DiscardPolicy::RollBack => self.core.simulation.clone(),
+            DiscardPolicy::KeepPartialStep => None,
+        };
+        let Some(simulation) = self.core.simulation.as_mut() else {
+            return fail(self, "no simulation (internal error)".to_string());
+        };
+        let outcome = simulation.advance(end);
+        self.core.derivatives = [[None; 6]; 2];
+        self.core.outputs_current = false;
+        match outcome {
+            Ok(()) => {
+                self.core.last_successful_time = end;
+                StepResult {
+                    status: Status::Ok,
+                    last_successful_time: end,
+                }
+            }
+            Err(failure) if failure.out_of_range => {
+                self.core.last_successful_time = failure.last_good_time;
+                self.core.range_left = true;
+                let rolled_back = if let Some(saved) = saved {
+                    self.core.simulation = Some(saved);
+                    format!("; the FMU is back at t = {time}, the start of the step")
+                } else {
+                    self.core.mode = Mode::StepFailed;
+                    format!("; the FMU stays at t = {}", failure.last_good_time)
+                };
+                self.log(
+                    Status::Discard,
+                    LogCategory::StatusDiscard,
+                    &format!(
+                        "step from t = {time} to {end} discarded at t = {}: {}{rolled_back}. \
+                         Restore a saved state and retry with a smaller step, or with gentler inputs.",
+                        failure.last_good_time, failure.reason
+                    ),
+                );
+                StepResult {
+                    status: Status::Discard,
+                    last_successful_time: failure.last_good_time,
+                }
+            }
+            Err(failure) => StepResult {
+                status: self.fail(&failure.reason),
+                last_successful_time: failure.last_good_time,
+            },
+        }
+    }
+
+    /// End of the last successful step (or the good part of a discarded one).
+    pub fn last_successful_time(&self) -> f64 {
+        self.core.last_successful_time
+    }
+
+    /// Whether the FMU cannot continue (a step left the mechanism's range).
+    pub fn wants_termination(&self) -> bool {
+        self.core.range_left
+    }
+
+    /// Current simulation time.
+    pub fn time(&self) -> f64 {
+        self.core
+            .simulation
+            .as_ref()
+            .map_or(self.core.start_time, |s| s.time)
+    }
+
+    /// Copy of the FMU state.
+    pub fn save_state(&self) -> Box<SavedState> {
+        Box::new(self.core.clone())
+    }
+
+    /// Overwrites an existing saved state in place (reuses its allocation).
+    pub fn save_state_into(&self, target: &mut SavedState) {
+        target.clone_from(&self.core);
+    }
+
+    /// Restores a saved state.
+    pub fn restore_state(&mut self, state: &SavedState) {
+        self.core.clone_from(state);
+        self.log(
+            Status::Ok,
+            LogCategory::Events,
+            &format!(
+                "restored FMU state at t = {} (mode {:?})",
+                self.time(),
+                self.core.mode
+            ),
+        );
+    }
+
+    /// Serializes a saved state.
+    pub fn serialize_state(state: &SavedState) -> Result<Vec<u8>, String> {
+        let mut bytes = STATE_MAGIC.to_vec();
+        bytes.extend_from_slice(crate::variables::instantiation_token().as_bytes());
+        let body = postcard::to_stdvec(state)
+            .map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
+        bytes.extend_from_slice(&body);
+        Ok(bytes)
+    }
+
+    /// Reads a serialized state, checking that it came from this FMU version.
+    pub fn deserialize_state(bytes: &[u8]) -> Result<Box<SavedState>, String> {
+        let token = crate::variables::instantiation_token().as_bytes();
+        let header = STATE_MAGIC.len() + token.len();
+        if bytes.len() < header || &bytes[..STATE_MAGIC.len()] != STATE_MAGIC {
+            return Err(format!(
+                "{} bytes are not a serialized state of this FMU (wrong header)",
+                bytes.len()
+            ));
+        }
+        if &bytes[STATE_MAGIC.len()..header] != token {
+            return Err("the serialized state comes from a different build of this FMU (instantiation token differs)".into());
+        }
+        let core: Core = postcard::from_bytes(&bytes[header..])
+            .map_err(|e| format!("the serialized state is corrupt: {e}"))?;
+        if core.values.len() != VARIABLE_COUNT {
+            return Err("the serialized state has the wrong number of variables".into());
+        }
+        Ok(Box::new(core))
+    }
+
+    /// Takes pending inputs into the simulation (building it first if needed).
+    fn take_inputs(&mut self) -> Result<(), Status> {
+        self.ensure_simulation()?;
+        if let Some(simulation) = self.core.simulation.as_mut() {
+            if self.core.mode == Mode::StepMode || self.core.inputs_pending {
+                let inputs = base_inputs_from(&self.core.values);
+                if let Err(message) = check_inputs(&inputs) {
+                    return Err(self.fail(&message));
+                }
+                simulation.set_inputs(inputs, &self.core.derivatives);
+                self.core.inputs_pending = false;
+            }
+        }
+        Ok(())
+    }
+
+    /// Builds the simulation from the current values (in Instantiated and
+    /// InitializationMode this recomputes the start, e.g. the equilibrium).
+    fn ensure_simulation(&mut self) -> Result<(), Status> {
+        if self.core.simulation.is_some() {
+            return Ok(());
+        }
+        match build_simulation(&self.core) {
+            Ok((simulation, iterations)) => {
+                if let Some(iterations) = iterations {
+                    self.log(
+                        Status::Ok,
+                        LogCategory::NonlinearSystems,
+                        &format!("static equilibrium found in {iterations} Newton iterations"),
+                    );
+                }
+                self.core.simulation = Some(simulation);
+                self.core.inputs_pending = false;
+                Ok(())
+            }
+            Err(message) => Err(self.fail(&message)),
+        }
+    }
+
+    /// Makes the stored outputs current.
+    fn ensure_outputs(&mut self) -> Result<(), Status> {
+        if self.core.outputs_current {
+            return Ok(());
+        }
+        if matches!(
+            self.core.mode,
+            Mode::Instantiated | Mode::InitializationMode
+        ) {
+            // Parameters or inputs may have changed: start afresh.
+            if self.core.inputs_pending {
+                self.core.simulation = None;
+            }
+            self.ensure_simulation()?;
+        } else if self.core.inputs_pending && self.core.mode == Mode::StepMode {
+            // New inputs at this communication point: outputs that feed through use them.
+            self.take_inputs()?;
+        }
+        let Some(simulation) = self.core.simulation.as_ref() else {
+            return Err(self.fail("outputs are not available before initialization"));
+        };
+        let evaluation = match simulation.evaluate() {
+            Ok(evaluation) => evaluation,
+            Err(error) => return Err(self.fail(&format!("outputs cannot be evaluated: {error}"))),
+        };
+        let time = simulation.time;
+        let h0 = simulation.isolator.parameters.reference_height;
+        let values = &mut self.core.values;
+        let mut put = |var: Var, value: f64| values[var.index()] = value;
+        let r = &evaluation.response;
+        put(Var::Time, time);
+        put(Var::PlatformX, evaluation.platform.pose[0]);
+        put(Var::PlatformY, evaluation.platform.pose[1]);
+        put(Var::PlatformTheta, evaluation.platform.pose[2]);
+        put(Var::PlatformVx, evaluation.platform.velocity[0]);
+        put(Var::PlatformVy, evaluation.platform.velocity[1]);
+        put(Var::PlatformOmega, evaluation.platform.velocity[2]);
+        put(Var::PlatformAx, r.platform_acceleration[0]);
+        put(Var::PlatformAy, r.platform_acceleration[1]);
+        put(Var::PlatformAlpha, r.platform_acceleration[2]);
+        put(Var::DeflectionX, r.relative_pose[0]);
+        put(Var::DeflectionY, r.relative_pose[1]);
+        put(Var::DeflectionTheta, r.relative_pose[2]);
+        put(Var::DeflectionCompression, -r.relative_pose[1] / h0);
+        put(Var::BaseFx, r.base_load[0]);
+        put(Var::BaseFy, r.base_load[1]);
+        put(Var::BaseTorque, r.base_load[2]);
+        put(Var::EnergyPotential, evaluation.potential_energy);
+        put(Var::EnergyKinetic, evaluation.kinetic_energy);
+        put(Var::EnergyDissipated, evaluation.dissipated_energy);
+        put(Var::EnergyBaseWork, evaluation.base_work);
+        for (leg, angles) in r.elastic.legs.iter().enumerate() {
+            for hinge in 0..3 {
+                values[Var::Leg1Alpha.index() + 3 * leg + hinge] = angles.angles[hinge];
+            }
+        }
+        self.core.outputs_current = true;
+        Ok(())
+    }
+
+    /// The integrated state, for tests and benchmarks.
+    pub fn state_vector(&self) -> Option<[f64; STATE_SIZE]> {
+        self.core.simulation.as_ref().map(|s| s.state)
+    }
+}
+
+/// Whether `variable` may be set in `mode` (FMI 2.0 §4.2.4 conditions, which
+/// FMI 3.0 shares for this FMU's variables).
+fn settable(variable: &Variable, mode: Mode) -> Result<(), String> {
+    let allowed = match variable.causality {
+        // FMI 2.0 forbids inputs in Instantiated, but importers (fmpy, the
+        // Reference FMUs) set start values of inputs there; accepting it harms nothing.
+        Causality::Input => matches!(
+            mode,
+            Mode::Instantiated | Mode::InitializationMode | Mode::StepMode
+        ),
+        Causality::Parameter => match variable.variability {
+            Variability::Tunable => matches!(
+                mode,
+                Mode::Instantiated | Mode::InitializationMode | Mode::StepMode
+            ),
+            _ => matches!(mode, Mode::Instantiated | Mode::InitializationMode),
+        },
+        Causality::Output | Causality::Local | Causality::Independent => {
+            return Err(format!(
+                "{} is {} and cannot be set",
+                variable.name,
+                match variable.causality {
+                    Causality::Output => "an output",
+                    Causality::Local => "a local variable",
+                    _ => "the independent variable",
+                }
+            ))
+        }
+    };
+    if allowed {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} ({:?} {:?}) cannot be set in mode {mode:?}{}",
+            variable.name,
+            variable.variability,
+            variable.causality,
+            if variable.variability == Variability::Fixed {
+                ": fixed parameters can only be set before the end of initialization"
+            } else {
+                ""
+            }
+        ))
+    }
+}
+
+/// Checks one value against the variable's type and declared range.
+fn check_value(variable: &Variable, value: f64) -> Result<(), String> {
+    if !value.is_finite() {
+        return Err(format!(
+            "{} = {value} is not a finite number",
+            variable.name
+        ));
+    }
+    match variable.value_type {
+        ValueType::Enumeration(enumeration) => {
+            if !enumeration.items.iter().any(|(_, v, _)| *v as f64 == value) {
+                let items: Vec<String> = enumeration
+                    .items
+                    .iter()
+                    .map(|(n, v, _)| format!("{v} ({n})"))
+                    .collect();
+                return Err(format!(
+                    "{} = {value} is not a value of {} (allowed: {})",
+                    variable.name,
+                    enumeration.name,
+                    items.join(", ")
+                ));
+            }
+        }
+        ValueType::Boolean => {}
+        ValueType::Integer | ValueType::Real => {
+            if let Some(min) = variable.min {
+                if value < min {
+                    return Err(format!(
+                        "{} = {value} is below its minimum {min}",
+                        variable.name
+                    ));
+                }
+            }
+            if let Some(max) = variable.max {
+                if value > max {
+                    return Err(format!(
+                        "{} = {value} is above its maximum {max}",
+                        variable.name
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_inputs(inputs: &BaseInputs) -> Result<(), String> {
+    for (value, name) in inputs.pose.iter().chain(&inputs.velocity).zip([
+        "base.x",
+        "base.y",
+        "base.theta",
+        "base.vx",
+        "base.vy",
+        "base.omega",
+    ]) {
+        if !value.is_finite() {
+            return Err(format!("input {name} = {value} is not finite"));
+        }
+    }
+    Ok(())
+}
+
+fn base_inputs_from(values: &[f64]) -> BaseInputs {
+    let v = |var: Var| values[var.index()];
+    BaseInputs {
+        pose: [v(Var::BaseX), v(Var::BaseY), v(Var::BaseTheta)],
+        velocity: [v(Var::BaseVx), v(Var::BaseVy), v(Var::BaseOmega)],
+    }
+}
+
+/// The physical parameters from the values array.
+pub fn parameters_from(values: &[f64]) -> Parameters {
+    let v = |var: Var| values[var.index()];
+    Parameters {
+        rod1_length: v(Var::L1),
+        rod2_length: v(Var::L2),
+        hinge_offset: v(Var::L3),
+        pair_distance: v(Var::D0),
+        reference_height: v(Var::H0),
+        alpha0: v(Var::Alpha0),
+        beta0: v(Var::Beta0),
+        hinge_stiffness: [v(Var::K1), v(Var::K2), v(Var::K3)],
+        hinge_damping: [v(Var::C1), v(Var::C2), v(Var::C3)],
+        generalised_damping: [v(Var::Cx), v(Var::Cy), v(Var::Ctheta)],
+        mass: v(Var::Mass),
+        inertia: v(Var::Inertia),
+        gravity: v(Var::Gravity),
+    }
+}
+
+/// Builds the simulation from the values; returns the Newton iteration count
+/// when it started at equilibrium.
+fn build_simulation(core: &Core) -> Result<(Simulation, Option<usize>), String> {
+    let values = &core.values;
+    let v = |var: Var| values[var.index()];
+    let isolator = Isolator::new(parameters_from(values)).map_err(|e| e.to_string())?;
+    let duration = v(Var::ExcitationDuration);
+    if !(duration > 0.0) {
+        return Err(format!(
+            "parameter excitation.duration = {duration} must be greater than zero"
+        ));
+    }
+    let sweep = Sweep {
+        amplitude: [
+            v(Var::ExcitationAmplitudeX),
+            v(Var::ExcitationAmplitudeY),
+            v(Var::ExcitationAmplitudeTheta),
+        ],
+        start_frequency: v(Var::ExcitationFStart),
+        end_frequency: v(Var::ExcitationFEnd),
+        duration,
+    };
+    let velocity_source = if v(Var::BaseVelocitySource) == 2.0 {
+        VelocitySource::FromInputs
+    } else {
+        VelocitySource::FromDisplacement
+    };
+    let base_settings = BaseSettings {
+        velocity_source,
+        extrapolation_order: v(Var::InputExtrapolationOrder) as usize,
+        sweep,
+    };
+    let solver = if v(Var::SolverMethod) == 2.0 {
+        Solver::RungeKutta4(Rk4::new(v(Var::SolverFixedStep)))
+    } else {
+        let relative_tolerance = core
+            .master_tolerance
+            .unwrap_or(v(Var::SolverRelativeTolerance));
+        let absolute = v(Var::SolverAbsoluteTolerance);
+        // Energies are weighed like a position error times the payload weight.
+        let energy_tolerance =
+            absolute * (isolator.parameters.mass * isolator.parameters.gravity).max(1.0);
+        let mut atol = [absolute; STATE_SIZE];
+        atol[6] = energy_tolerance;
+        atol[7] = energy_tolerance;
+        Solver::DormandPrince45(DormandPrince45::new(
+            relative_tolerance,
+            atol,
+            v(Var::SolverMaxStep),
+        ))
+    };
+    let start = if v(Var::StartAtEquilibrium) != 0.0 {
+        StartCondition::Equilibrium
+    } else {
+        StartCondition::Relative {
+            pose: [v(Var::Q0X), v(Var::Q0Y), v(Var::Q0Theta)],
+            velocity: [v(Var::Q0Vx), v(Var::Q0Vy), v(Var::Q0Omega)],
+        }
+    };
+    let inputs = base_inputs_from(values);
+    check_inputs(&inputs)?;
+    let mass = isolator.parameters.mass;
+    let (simulation, equilibrium) = Simulation::start(
+        isolator,
+        base_settings,
+        solver,
+        core.start_time,
+        inputs,
+        &core.derivatives,
+        start,
+    )
+    .map_err(|e| match e {
+        crate::simulation::StartError::Equilibrium(error) => {
+            format!("parameter m = {mass}: {error}")
+        }
+        other => other.to_string(),
+    })?;
+    let iterations = equilibrium.map(|e| e.iterations);
+    Ok((simulation, iterations))
+}

@@ -1,0 +1,350 @@
+//! The simulation of one isolator driven by its base: state, input
+//! reconstruction and integration across communication steps. No FMI words:
+//! the instance maps FMI calls onto this.
+
+use crate::excitation::Sweep;
+use crate::input::{BaseSample, BaseTrajectory, InputDerivatives, InputHistory, VelocitySource};
+use crate::model::{
+    BaseMotion, Equilibrium, EquilibriumError, Isolator, PlatformState, RangeError, Response,
+};
+use crate::solver::{DormandPrince45, Integrator, OdeSystem, Rk4, SolverError, Statistics};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Size of the integrated state: platform pose and velocity, dissipated
+/// energy and base work.
+pub const STATE_SIZE: usize = 8;
+
+/// Positions in the integrated state.
+pub mod state_index {
+    /// Platform X, Y, T.
+    pub const POSE: usize = 0;
+    /// Platform VX, VY, W.
+    pub const VELOCITY: usize = 3;
+    /// Energy dissipated by the dampers.
+    pub const DISSIPATED: usize = 6;
+    /// Work done by the base.
+    pub const BASE_WORK: usize = 7;
+}
+
+/// The integrator in use, with its persistent state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Solver {
+    /// Adaptive Dormand-Prince 5(4).
+    DormandPrince45(DormandPrince45<STATE_SIZE>),
+    /// Fixed-step classical Runge-Kutta 4.
+    RungeKutta4(Rk4<STATE_SIZE>),
+}
+
+impl Solver {
+    /// Counters of the integrator.
+    pub fn statistics(&self) -> Statistics {
+        match self {
+            Solver::DormandPrince45(solver) => solver.statistics(),
+            Solver::RungeKutta4(solver) => solver.statistics(),
+        }
+    }
+}
+
+/// How the base motion is formed from the inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BaseSettings {
+    /// Where the base velocity comes from.
+    pub velocity_source: VelocitySource,
+    /// Extrapolation order for displacement-derived velocity (0, 1 or 2).
+    pub extrapolation_order: usize,
+    /// Built-in sweep added to the inputs, timed from the start of the simulation.
+    pub sweep: Sweep,
+}
+
+/// The base inputs as set by the master at one communication point.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct BaseInputs {
+    /// `base.x, base.y, base.theta`.
+    pub pose: [f64; 3],
+    /// `base.vx, base.vy, base.omega`.
+    pub velocity: [f64; 3],
+}
+
+/// How the platform starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StartCondition {
+    /// At static equilibrium for the initial base pitch, at rest relative to the base.
+    Equilibrium,
+    /// At this relative pose and relative velocity.
+    Relative {
+        /// `q0`.
+        pose: [f64; 3],
+        /// `dq0/dt`.
+        velocity: [f64; 3],
+    },
+}
+
+/// Why the simulation could not start.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StartError {
+    /// No static equilibrium.
+    Equilibrium(EquilibriumError),
+    /// The start pose is outside the mechanism's range.
+    Range(RangeError),
+}
+
+impl fmt::Display for StartError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StartError::Equilibrium(error) => write!(f, "{error}"),
+            StartError::Range(error) => write!(
+                f,
+                "the start pose is outside the mechanism's range: {error}"
+            ),
+        }
+    }
+}
+
+/// Why a step could not be completed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepFailure {
+    /// The time up to which the step succeeded; the state is there.
+    pub last_good_time: f64,
+    /// What stopped it.
+    pub reason: String,
+    /// Whether the mechanism left its range (as opposed to invalid arguments).
+    pub out_of_range: bool,
+}
+
+/// Everything an output can be read from at the current time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// Base motion now.
+    pub base: BaseMotion,
+    /// Platform state now.
+    pub platform: PlatformState,
+    /// Forces and accelerations.
+    pub response: Response,
+    /// Kinetic energy, J.
+    pub kinetic_energy: f64,
+    /// Elastic + gravitational energy, J.
+    pub potential_energy: f64,
+    /// Dissipated energy since the start, J.
+    pub dissipated_energy: f64,
+    /// Work done by the base since the start, J.
+    pub base_work: f64,
+}
+
+/// One isolator on a base, advanced over communication steps.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Simulation {
+    /// The physics.
+    pub isolator: Isolator,
+    /// How the base motion is formed.
+    pub base_settings: BaseSettings,
+    /// Start of the simulation (the sweep's zero), s.
+    pub start_time: f64,
+    /// Current time, s.
+    pub time: f64,
+    /// Current state, see [`state_index`].
+    pub state: [f64; STATE_SIZE],
+    /// Base pose inputs at recent communication points.
+    pub history: InputHistory,
+    /// The base motion from the current communication point on (without the sweep).
+    pub trajectory: BaseTrajectory,
+    /// The integrator.
+    pub solver: Solver,
+}
+
+/// The right-hand side during one step.
+struct StepDynamics<'a> {
+    isolator: &'a Isolator,
+    trajectory: &'a BaseTrajectory,
+    sweep: &'a Sweep,
+    start_time: f64,
+}
+
+#[inline]
+fn base_motion_at(
+    trajectory: &BaseTrajectory,
+    sweep: &Sweep,
+    start_time: f64,
+    t: f64,
+) -> BaseMotion {
+    let (mut pose, mut velocity, _) = trajectory.at(t);
+    if sweep.is_active() {
+        let sweep_motion = sweep.at(t - start_time);
+        for axis in 0..3 {
+            pose[axis] += sweep_motion.displacement[axis];
+            velocity[axis] += sweep_motion.velocity[axis];
+        }
+    }
+    BaseMotion { pose, velocity }
+}
+
+#[inline]
+fn platform_of(state: &[f64; STATE_SIZE]) -> PlatformState {
+    PlatformState {
+        pose: [state[0], state[1], state[2]],
+        velocity: [state[3], state[4], state[5]],
+    }
+}
+
+impl OdeSystem<STATE_SIZE> for StepDynamics<'_> {
+    type Error = RangeError;
+
+    #[inline]
+    fn derivatives(
+        &self,
+        t: f64,
+        y: &[f64; STATE_SIZE],
+        dydt: &mut [f64; STATE_SIZE],
+    ) -> Result<(), RangeError> {
+        let base = base_motion_at(self.trajectory, self.sweep, self.start_time, t);
+        let response = self.isolator.respond(&platform_of(y), &base)?;
+        dydt[0] = y[3];
+        dydt[1] = y[4];
+        dydt[2] = y[5];
+        dydt[3] = response.platform_acceleration[0];
+        dydt[4] = response.platform_acceleration[1];
+        dydt[5] = response.platform_acceleration[2];
+        dydt[state_index::DISSIPATED] = response.dissipation_power;
+        dydt[state_index::BASE_WORK] = response.base_power;
+        Ok(())
+    }
+}
+
+impl Simulation {
+    /// Starts a simulation at `start_time` with the base at `inputs`; returns
+    /// the equilibrium found when asked to start there.
+    pub fn start(
+        isolator: Isolator,
+        base_settings: BaseSettings,
+        solver: Solver,
+        start_time: f64,
+        inputs: BaseInputs,
+        derivatives: &InputDerivatives,
+        start: StartCondition,
+    ) -> Result<(Self, Option<Equilibrium>), StartError> {
+        let mut simulation = Self {
+            isolator,
+            base_settings,
+            start_time,
+            time: start_time,
+            state: [0.0; STATE_SIZE],
+            history: InputHistory::default(),
+            trajectory: BaseTrajectory::at_rest(start_time, inputs.pose),
+            solver,
+        };
+        simulation.set_inputs(inputs, derivatives);
+        let base = simulation.base_motion(start_time);
+        let mut equilibrium = None;
+        let (relative_pose, relative_velocity) = match start {
+            StartCondition::Equilibrium => {
+                let found = isolator
+                    .static_equilibrium(base.pose[2])
+                    .map_err(StartError::Equilibrium)?;
+                equilibrium = Some(found);
+                (found.relative_pose, [0.0; 3])
+            }
+            StartCondition::Relative { pose, velocity } => (pose, velocity),
+        };
+        isolator.elastic(relative_pose).map_err(StartError::Range)?;
+        let pose = isolator.absolute_pose(&relative_pose, &base.pose);
+        let velocity = isolator.absolute_velocity(&relative_pose, &relative_velocity, &base);
+        simulation.state[..3].copy_from_slice(&pose);
+        simulation.state[3..6].copy_from_slice(&velocity);
+        Ok((simulation, equilibrium))
+    }
+
+    /// Takes the master's inputs at the current time: records them and
+    /// rebuilds the base motion from here on.
+    pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
+        self.history.record(BaseSample {
+            time: self.time,
+            pose: inputs.pose,
+        });
+        self.trajectory = BaseTrajectory::reconstruct(
+            &self.history,
+            inputs.velocity,
+            self.base_settings.velocity_source,
+            self.base_settings.extrapolation_order,
+            derivatives,
+        );
+    }
+
+    /// Base motion (inputs as reconstructed, plus the sweep) at time `t` of the current step.
+    #[inline]
+    pub fn base_motion(&self, t: f64) -> BaseMotion {
+        base_motion_at(
+            &self.trajectory,
+            &self.base_settings.sweep,
+            self.start_time,
+            t,
+        )
+    }
+
+    /// Platform state now.
+    #[inline]
+    pub fn platform(&self) -> PlatformState {
+        platform_of(&self.state)
+    }
+
+    /// Advances to `t_end` along the current base trajectory.
+    pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        let system = StepDynamics {
+            isolator: &self.isolator,
+            trajectory: &self.trajectory,
+            sweep: &self.base_settings.sweep,
+            start_time: self.start_time,
+        };
+        let result = match &mut self.solver {
+            Solver::DormandPrince45(solver) => {
+                solver.advance(&system, self.time, &mut self.state, t_end)
+            }
+            Solver::RungeKutta4(solver) => {
+                solver.advance(&system, self.time, &mut self.state, t_end)
+            }
+        };
+        match result {
+            Ok(()) => {
+                self.time = t_end;
+                Ok(())
+            }
+            Err(error) => {
+                let (last_good_time, reason, out_of_range) = match error {
+                    SolverError::Rhs { time, error } => (time, error.to_string(), true),
+                    SolverError::StepSizeTooSmall { time, step } => (
+                        time,
+                        format!(
+                            "the integrator needed a step of {step:.3e} s to meet its tolerance \
+                             (the motion is too violent or the mechanism is near the end of its range)"
+                        ),
+                        true,
+                    ),
+                    SolverError::NonFinite { time } => (time, "the state became non-finite".to_string(), true),
+                    SolverError::InvalidArguments(why) => (self.time, why.to_string(), false),
+                };
+                self.time = last_good_time;
+                Err(StepFailure {
+                    last_good_time,
+                    reason,
+                    out_of_range,
+                })
+            }
+        }
+    }
+
+    /// Forces, accelerations and energies at the current time.
+    pub fn evaluate(&self) -> Result<Evaluation, RangeError> {
+        let base = self.base_motion(self.time);
+        let platform = self.platform();
+        let response = self.isolator.respond(&platform, &base)?;
+        Ok(Evaluation {
+            base,
+            platform,
+            response,
+            kinetic_energy: self.isolator.kinetic_energy(&platform),
+            potential_energy: response.elastic.energy
+                + self.isolator.gravitational_energy(&platform),
+            dissipated_energy: self.state[state_index::DISSIPATED],
+            base_work: self.state[state_index::BASE_WORK],
+        })
+    }
+}
