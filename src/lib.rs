@@ -13,8 +13,12 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Index loops over the three axes read like the equations they implement.
 #![allow(clippy::needless_range_loop)]
+// Each unsafe operation gets its own block with its reason, also inside unsafe fns.
+#![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod excitation;
+mod ffi;
+pub mod fmi2;
 pub mod input;
 pub mod instance;
 pub mod logging;

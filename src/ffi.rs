@@ -1,0 +1,225 @@
+//! What the FMI 2.0 and FMI 3.0 C layers share: the component behind the
+//! opaque instance pointer, the panic guard every export runs in, and checked
+//! conversions of C pointers. `unsafe` lives only here and in `fmi2`/`fmi3`.
+
+use crate::instance::{Instance, ModeSet, SavedState, Status};
+use std::collections::HashSet;
+use std::ffi::{c_char, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Which API created a component (an FMI 3.0 instance passed to an FMI 2.0
+/// function is refused).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Api {
+    /// FMI 2.0.
+    Fmi2,
+    /// FMI 3.0.
+    Fmi3,
+}
+
+const MAGIC_FMI2: u64 = 0x4953_4f4c_4154_4f32; // "ISOLATO2"
+const MAGIC_FMI3: u64 = 0x4953_4f4c_4154_4f33; // "ISOLATO3"
+const MAGIC_FREED: u64 = 0xdead_dead_dead_dead;
+
+/// The object behind an `fmi2Component` / `fmi3Instance`.
+pub struct Component {
+    magic: u64,
+    /// The version-neutral instance.
+    pub instance: Instance,
+    /// FMU states handed out and not yet freed, so that a pointer the master
+    /// passes back can be checked before it is used.
+    states: HashSet<usize>,
+    /// Test hook: make the next guarded call panic.
+    #[cfg(feature = "panic-hook")]
+    pub panic_next_call: bool,
+}
+
+impl Component {
+    /// Boxes a new component and returns its address as the opaque handle.
+    pub fn into_handle(api: Api, instance: Instance) -> *mut c_void {
+        let component = Box::new(Component {
+            magic: match api {
+                Api::Fmi2 => MAGIC_FMI2,
+                Api::Fmi3 => MAGIC_FMI3,
+            },
+            instance,
+            states: HashSet::new(),
+            #[cfg(feature = "panic-hook")]
+            panic_next_call: false,
+        });
+        Box::into_raw(component).cast()
+    }
+
+    /// Registers a saved state and returns its handle.
+    pub fn add_state(&mut self, state: Box<SavedState>) -> *mut c_void {
+        let pointer = Box::into_raw(state);
+        self.states.insert(pointer as usize);
+        pointer.cast()
+    }
+
+    /// The saved state behind `handle`, if this component handed it out.
+    pub fn state_mut(&mut self, handle: *mut c_void) -> Option<&mut SavedState> {
+        if handle.is_null() || !self.states.contains(&(handle as usize)) {
+            return None;
+        }
+        // SAFETY: the address is in `states`, so it came from `Box::into_raw`
+        // in `add_state` and has not been freed (freeing removes it).
+        Some(unsafe { &mut *handle.cast::<SavedState>() })
+    }
+
+    /// Frees a saved state; false if this component did not hand it out.
+    pub fn free_state(&mut self, handle: *mut c_void) -> bool {
+        if !self.states.remove(&(handle as usize)) {
+            return false;
+        }
+        // SAFETY: see `state_mut`; removed from the set first, so never freed twice.
+        drop(unsafe { Box::from_raw(handle.cast::<SavedState>()) });
+        true
+    }
+}
+
+impl Drop for Component {
+    fn drop(&mut self) {
+        for address in self.states.drain() {
+            // SAFETY: every address in `states` is a live `Box<SavedState>`.
+            drop(unsafe { Box::from_raw(address as *mut SavedState) });
+        }
+        self.magic = MAGIC_FREED;
+    }
+}
+
+/// The component behind `handle`, or `None` for a null or foreign pointer.
+///
+/// # Safety
+/// `handle` must be null or point to readable memory of at least the size of
+/// a `Component` (any pointer an importer got from instantiate qualifies; a
+/// dangling one cannot be detected in general, but a freed component's magic
+/// is overwritten, which catches most double frees).
+pub unsafe fn component<'a>(handle: *mut c_void, api: Api) -> Option<&'a mut Component> {
+    if handle.is_null() || (handle as usize) % std::mem::align_of::<Component>() != 0 {
+        return None;
+    }
+    let component = handle.cast::<Component>();
+    let expected = match api {
+        Api::Fmi2 => MAGIC_FMI2,
+        Api::Fmi3 => MAGIC_FMI3,
+    };
+    // SAFETY: non-null and aligned; the caller guarantees readability.
+    if unsafe { (*component).magic } != expected {
+        return None;
+    }
+    // SAFETY: the magic matches, so this is a live component made by `into_handle`.
+    Some(unsafe { &mut *component })
+}
+
+/// Frees the component behind `handle` (ignores null and foreign pointers).
+///
+/// # Safety
+/// As for [`component`].
+pub unsafe fn free_component(handle: *mut c_void, api: Api) {
+    // SAFETY: forwarded contract.
+    if unsafe { component(handle, api) }.is_some() {
+        // SAFETY: a live component made by `Box::into_raw` in `into_handle`.
+        drop(unsafe { Box::from_raw(handle.cast::<Component>()) });
+    }
+}
+
+/// Runs `body` for the component behind `handle` after checking the pointer
+/// and the mode, catching any panic. Returns the status to hand to C.
+///
+/// # Safety
+/// As for [`component`].
+pub unsafe fn with_component(
+    handle: *mut c_void,
+    api: Api,
+    function: &'static str,
+    allowed: ModeSet,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> Status {
+    // SAFETY: forwarded contract.
+    let Some(component) = (unsafe { component(handle, api) }) else {
+        return Status::Error;
+    };
+    component.instance.enter(function);
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "panic-hook")]
+        if std::mem::take(&mut component.panic_next_call) {
+            panic!("panic forced by the test hook");
+        }
+        component.instance.check_mode(allowed)?;
+        Ok::<Status, Status>(body(component))
+    }));
+    match outcome {
+        Ok(Ok(status)) | Ok(Err(status)) => status,
+        Err(payload) => {
+            let what = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".to_string());
+            // Logging itself could panic (a broken sink); never let that escape either.
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                component.instance.fail(&format!("internal error (caught panic: {what}); the instance is in its error state, reset or restore a saved state"))
+            }));
+            Status::Error
+        }
+    }
+}
+
+/// Runs `body`, turning a panic into `fallback` (for exports without an instance).
+pub fn guard<R>(fallback: R, body: impl FnOnce() -> R) -> R {
+    catch_unwind(AssertUnwindSafe(body)).unwrap_or(fallback)
+}
+
+/// A C array as a slice: `None` if it is null (with `len > 0`), misaligned or too long.
+///
+/// # Safety
+/// A non-null `pointer` must point to `len` readable elements.
+pub unsafe fn slice<'a, T>(pointer: *const T, len: usize) -> Option<&'a [T]> {
+    if len == 0 {
+        return Some(&[]);
+    }
+    if pointer.is_null()
+        || (pointer as usize) % std::mem::align_of::<T>() != 0
+        || len > isize::MAX as usize / std::mem::size_of::<T>().max(1)
+    {
+        return None;
+    }
+    // SAFETY: checked non-null, aligned and not oversized; the caller guarantees `len` elements.
+    Some(unsafe { std::slice::from_raw_parts(pointer, len) })
+}
+
+/// A writable C array as a slice, with the checks of [`slice`].
+///
+/// # Safety
+/// A non-null `pointer` must point to `len` writable elements.
+pub unsafe fn slice_mut<'a, T>(pointer: *mut T, len: usize) -> Option<&'a mut [T]> {
+    if len == 0 {
+        return Some(&mut []);
+    }
+    if pointer.is_null()
+        || (pointer as usize) % std::mem::align_of::<T>() != 0
+        || len > isize::MAX as usize / std::mem::size_of::<T>().max(1)
+    {
+        return None;
+    }
+    // SAFETY: as in `slice`, for writable memory.
+    Some(unsafe { std::slice::from_raw_parts_mut(pointer, len) })
+}
+
+/// A C string as UTF-8 (lossy), or `None` if null.
+///
+/// # Safety
+/// A non-null `pointer` must point to a NUL-terminated string.
+pub unsafe fn string<'a>(pointer: *const c_char) -> Option<std::borrow::Cow<'a, str>> {
+    if pointer.is_null() {
+        return None;
+    }
+    // SAFETY: non-null and NUL-terminated by the caller's guarantee.
+    Some(unsafe { CStr::from_ptr(pointer) }.to_string_lossy())
+}
+
+/// A message as a C string (interior NULs replaced, so it is never truncated silently).
+pub fn c_string(text: &str) -> std::ffi::CString {
+    std::ffi::CString::new(text.replace('\0', "\u{2400}")).unwrap_or_default()
+}

@@ -1,0 +1,960 @@
+//! The FMI 2.0 Co-Simulation C API: a thin translation onto [`Instance`].
+//!
+//! Every export runs inside [`with_component`] (pointer check, mode check,
+//! panic guard) and checks each array pointer before use. The allowed modes
+//! per function are the FMI 2.0 §4.2.4 table (`notes/fmi-reference.md` A.2).
+
+#![allow(non_snake_case)]
+
+use crate::ffi::{self, slice, slice_mut, string, with_component, Api, Component};
+use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
+use crate::logging::MODEL_IDENTIFIER;
+use std::ffi::{c_char, c_int, c_void, CString};
+
+type Fmi2Status = c_int;
+type Fmi2Boolean = c_int;
+type Fmi2Component = *mut c_void;
+type Fmi2FmuState = *mut c_void;
+type Fmi2ValueReference = u32;
+
+const FMI2_TRUE: Fmi2Boolean = 1;
+const FMI2_FALSE: Fmi2Boolean = 0;
+const FMI2_CO_SIMULATION: c_int = 1;
+
+/// `fmi2CallbackLogger`: variadic, the message is a printf format.
+type Fmi2Logger = unsafe extern "C" fn(
+    environment: *mut c_void,
+    instance_name: *const c_char,
+    status: Fmi2Status,
+    category: *const c_char,
+    message: *const c_char,
+    ...
+);
+
+/// `fmi2CallbackFunctions`, with every pointer nullable (importers pass NULL
+/// for the memory functions when `canNotUseMemoryManagementFunctions`).
+#[repr(C)]
+pub struct Fmi2CallbackFunctions {
+    logger: Option<Fmi2Logger>,
+    allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
+    component_environment: *mut c_void,
+}
+
+/// The importer's logger, copied at instantiation (the struct itself is only
+/// valid during `fmi2Instantiate`).
+struct Fmi2Sink {
+    logger: Fmi2Logger,
+    environment: *mut c_void,
+    instance_name: CString,
+}
+
+impl LogSink for Fmi2Sink {
+    fn log(&self, status: Status, category: &str, message: &str) {
+        let category = ffi::c_string(category);
+        let message = ffi::c_string(message);
+        // The message is passed as an argument of "%s" so that a '%' in it is never a format directive.
+        // SAFETY: the importer promised a valid logger for the instance's lifetime; all strings are NUL-terminated.
+        unsafe {
+            (self.logger)(
+                self.environment,
+                self.instance_name.as_ptr(),
+                to_c(status),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+fn to_c(status: Status) -> Fmi2Status {
+    match status {
+        Status::Ok => 0,
+        Status::Warning => 1,
+        Status::Discard => 2,
+        Status::Error => 3,
+        Status::Fatal => 4,
+    }
+}
+
+use Mode::{
+    Error as Err_, InitializationMode as Init, Instantiated as Inst, StepFailed as Fail,
+    StepMode as Cmpl, Terminated as Term,
+};
+
+const ANY: ModeSet = ModeSet::of(&[Inst, Init, Cmpl, Fail, Term, Err_]);
+const GETTERS: ModeSet = ModeSet::of(&[Init, Cmpl, Fail, Term, Err_]);
+const SETTERS: ModeSet = ModeSet::of(&[Inst, Init, Cmpl]);
+const STATUS_GETTERS: ModeSet = ModeSet::of(&[Cmpl, Fail, Term]);
+const OUTPUT_DERIVATIVES: ModeSet = ModeSet::of(&[Cmpl, Fail, Term, Err_]);
+
+/// Runs `body` on the instance behind `c` if `allowed` contains its mode.
+///
+/// # Safety
+/// `c` must be null or a pointer returned by `fmi2Instantiate` (see [`ffi::component`]).
+unsafe fn call(
+    c: Fmi2Component,
+    function: &'static str,
+    allowed: ModeSet,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> Fmi2Status {
+    // SAFETY: forwarded contract.
+    to_c(unsafe { with_component(c, Api::Fmi2, function, allowed, body) })
+}
+
+fn bad_pointer(instance: &mut Instance, what: &str) -> Status {
+    instance.fail(&format!("{what} is a null or misaligned pointer"))
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: *const c_char,
+    fmu_type: c_int,
+    fmu_guid: *const c_char,
+    _fmu_resource_location: *const c_char,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    ffi::guard(std::ptr::null_mut(), || {
+        // SAFETY: the standard makes `functions` valid during this call; null is checked.
+        let logger = unsafe { functions.as_ref() }.and_then(|f| f.logger);
+        // SAFETY: as above.
+        let environment =
+            unsafe { functions.as_ref() }.map_or(std::ptr::null_mut(), |f| f.component_environment);
+        // SAFETY: a NUL-terminated string or null, per the standard.
+        let name = unsafe { string(instance_name) }.map(|s| s.into_owned());
+        let sink_name = ffi::c_string(name.as_deref().unwrap_or(""));
+        let report = |message: &str| {
+            if let Some(logger) = logger {
+                let sink = Fmi2Sink {
+                    logger,
+                    environment,
+                    instance_name: sink_name.clone(),
+                };
+                sink.log(
+                    Status::Error,
+                    "logStatusError",
+                    &format!("fmi2Instantiate: {message}"),
+                );
+            }
+        };
+        let Some(name) = name else {
+            report("instanceName is null");
+            return std::ptr::null_mut();
+        };
+        if fmu_type != FMI2_CO_SIMULATION {
+            report(&format!(
+                "{MODEL_IDENTIFIER} supports Co-Simulation only (fmuType = {fmu_type}, expected fmi2CoSimulation = 1)"
+            ));
+            return std::ptr::null_mut();
+        }
+        // SAFETY: a NUL-terminated string or null, per the standard.
+        let guid = unsafe { string(fmu_guid) };
+        let expected = crate::variables::instantiation_token();
+        if guid.as_deref() != Some(expected) {
+            report(&format!(
+                "GUID {} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds",
+                guid.as_deref().unwrap_or("(null)")
+            ));
+            return std::ptr::null_mut();
+        }
+        let sink = logger.map(|logger| {
+            Box::new(Fmi2Sink {
+                logger,
+                environment,
+                instance_name: sink_name.clone(),
+            }) as Box<dyn LogSink>
+        });
+        let instance = Instance::new(&name, sink, logging_on != FMI2_FALSE, true);
+        Component::into_handle(Api::Fmi2, instance)
+    })
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    // SAFETY: forwarded contract; a foreign or null pointer is ignored.
+    ffi::guard((), || unsafe { ffi::free_component(c, Api::Fmi2) });
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const *const c_char,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        // SAFETY: `n_categories` pointers per the standard; null is checked.
+        let Some(pointers) = (unsafe { slice(categories, n_categories) }) else {
+            return bad_pointer(instance, "categories");
+        };
+        let mut names = Vec::with_capacity(pointers.len());
+        for &pointer in pointers {
+            // SAFETY: NUL-terminated strings per the standard; null is checked.
+            match unsafe { string(pointer) } {
+                Some(name) => names.push(name.into_owned()),
+                None => return bad_pointer(instance, "a category name"),
+            }
+        }
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        instance.set_debug_logging(logging_on != FMI2_FALSE, &names)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2SetDebugLogging", ANY, body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    tolerance_defined: Fmi2Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: f64,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        component.instance.setup_experiment(
+            (tolerance_defined != FMI2_FALSE).then_some(tolerance),
+            start_time,
+            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+        )
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2SetupExperiment", ModeSet::of(&[Inst]), body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(
+            c,
+            "fmi2EnterInitializationMode",
+            ModeSet::of(&[Inst]),
+            |component| component.instance.enter_initialization_mode(),
+        )
+    }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(
+            c,
+            "fmi2ExitInitializationMode",
+            ModeSet::of(&[Init]),
+            |component| component.instance.exit_initialization_mode(),
+        )
+    }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(
+            c,
+            "fmi2Terminate",
+            ModeSet::of(&[Cmpl, Fail]),
+            |component| component.instance.terminate(),
+        )
+    }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe { call(c, "fmi2Reset", ANY, |component| component.instance.reset()) }
+}
+
+/// Shared body of the typed getters.
+///
+/// # Safety
+/// `vr` and `value` point to `nvr` elements or are null (checked).
+unsafe fn get_values<T: Copy>(
+    c: Fmi2Component,
+    function: &'static str,
+    access: Access,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    convert: impl Fn(f64) -> T,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        // SAFETY: `nvr` elements per the standard; null/misalignment checked.
+        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
+        else {
+            return bad_pointer(instance, "vr or value");
+        };
+        instance.get(vrs, access, out, convert)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, function, GETTERS, body) }
+}
+
+/// Shared body of the typed setters.
+///
+/// # Safety
+/// `vr` and `value` point to `nvr` elements or are null (checked).
+unsafe fn set_values<T: Copy>(
+    c: Fmi2Component,
+    function: &'static str,
+    access: Access,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> f64,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        // SAFETY: `nvr` elements per the standard; null/misalignment checked.
+        let (Some(vrs), Some(values)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) })
+        else {
+            return bad_pointer(instance, "vr or value");
+        };
+        let values: Vec<f64> = values.iter().map(|&v| convert(v)).collect();
+        instance.set(vrs, access, &values)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, function, SETTERS, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut f64,
+) -> Fmi2Status {
+    // SAFETY: forwarded.
+    unsafe { get_values(c, "fmi2GetReal", Access::Real, vr, nvr, value, |v| v) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut c_int,
+) -> Fmi2Status {
+    // SAFETY: forwarded.
+    unsafe {
+        get_values(
+            c,
+            "fmi2GetInteger",
+            Access::Fmi2Integer,
+            vr,
+            nvr,
+            value,
+            |v| v as c_int,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    // SAFETY: forwarded.
+    unsafe {
+        get_values(c, "fmi2GetBoolean", Access::Boolean, vr, nvr, value, |v| {
+            if v != 0.0 {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            }
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    _value: *mut *const c_char,
+) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi2GetString", GETTERS, |component| {
+            no_strings(&mut component.instance, vr, nvr)
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const f64,
+) -> Fmi2Status {
+    // SAFETY: forwarded.
+    unsafe { set_values(c, "fmi2SetReal", Access::Real, vr, nvr, value, |v| v) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const c_int,
+) -> Fmi2Status {
+    // SAFETY: forwarded.
+    unsafe {
+        set_values(
+            c,
+            "fmi2SetInteger",
+            Access::Fmi2Integer,
+            vr,
+            nvr,
+            value,
+            f64::from,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    // SAFETY: forwarded.
+    unsafe {
+        set_values(c, "fmi2SetBoolean", Access::Boolean, vr, nvr, value, |v| {
+            if v != FMI2_FALSE {
+                1.0
+            } else {
+                0.0
+            }
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    _value: *const *const c_char,
+) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi2SetString", SETTERS, |component| {
+            no_strings(&mut component.instance, vr, nvr)
+        })
+    }
+}
+
+/// There are no String variables: any value reference is unknown.
+///
+/// # Safety
+/// `vr` points to `nvr` elements or is null (checked).
+unsafe fn no_strings(instance: &mut Instance, vr: *const Fmi2ValueReference, nvr: usize) -> Status {
+    // SAFETY: `nvr` elements per the standard; null checked.
+    match unsafe { slice(vr, nvr) } {
+        Some([]) => Status::Ok,
+        Some(vrs) => instance.fail(&format!(
+            "value reference {} is not a String variable (this FMU has none)",
+            vrs[0]
+        )),
+        None => bad_pointer(instance, "vr"),
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        if state.is_null() {
+            return bad_pointer(&mut component.instance, "FMUstate");
+        }
+        // SAFETY: non-null, per the standard a writable fmi2FMUstate.
+        let existing = unsafe { *state };
+        if existing.is_null() {
+            let saved = component.instance.save_state();
+            // SAFETY: as above.
+            unsafe { *state = component.add_state(saved) };
+            return Status::Ok;
+        }
+        let snapshot = component.instance.save_state();
+        match component.state_mut(existing) {
+            Some(target) => {
+                *target = *snapshot;
+                Status::Ok
+            }
+            None => component
+                .instance
+                .fail("FMUstate is neither null nor a state of this instance"),
+        }
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2GetFMUstate", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    let body = |component: &mut Component| match component.state_mut(state).map(|s| s.clone()) {
+        Some(saved) => {
+            component.instance.restore_state(&saved);
+            Status::Ok
+        }
+        None => component
+            .instance
+            .fail("FMUstate is not a state of this instance"),
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2SetFMUstate", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        if state.is_null() {
+            return Status::Ok;
+        }
+        // SAFETY: non-null, per the standard a readable and writable fmi2FMUstate.
+        let handle = unsafe { *state };
+        if handle.is_null() {
+            return Status::Ok;
+        }
+        if component.free_state(handle) {
+            // SAFETY: as above.
+            unsafe { *state = std::ptr::null_mut() };
+            Status::Ok
+        } else {
+            component
+                .instance
+                .fail("FMUstate is not a state of this instance")
+        }
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2FreeFMUstate", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        if size.is_null() {
+            return bad_pointer(&mut component.instance, "size");
+        }
+        let Some(saved) = component.state_mut(state) else {
+            return component
+                .instance
+                .fail("FMUstate is not a state of this instance");
+        };
+        match Instance::serialize_state(saved) {
+            Ok(bytes) => {
+                // SAFETY: non-null, per the standard a writable size_t.
+                unsafe { *size = bytes.len() };
+                Status::Ok
+            }
+            Err(message) => component.instance.fail(&message),
+        }
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2SerializedFMUstateSize", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    serialized: *mut u8,
+    size: usize,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        let Some(saved) = component.state_mut(state) else {
+            return component
+                .instance
+                .fail("FMUstate is not a state of this instance");
+        };
+        let bytes = match Instance::serialize_state(saved) {
+            Ok(bytes) => bytes,
+            Err(message) => return component.instance.fail(&message),
+        };
+        if size < bytes.len() {
+            return component.instance.fail(&format!("buffer of {size} bytes is too small: the state needs {} (ask fmi2SerializedFMUstateSize)", bytes.len()));
+        }
+        // SAFETY: `size` writable bytes per the standard; null checked.
+        let Some(target) = (unsafe { slice_mut(serialized, bytes.len()) }) else {
+            return bad_pointer(&mut component.instance, "serializedState");
+        };
+        target.copy_from_slice(&bytes);
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2SerializeFMUstate", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    serialized: *const u8,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `size` readable bytes per the standard; null checked.
+        let (Some(bytes), false) = (unsafe { slice(serialized, size) }, state.is_null()) else {
+            return bad_pointer(&mut component.instance, "serializedState or FMUstate");
+        };
+        let saved = match Instance::deserialize_state(bytes) {
+            Ok(saved) => saved,
+            Err(message) => return component.instance.fail(&message),
+        };
+        // SAFETY: non-null, per the standard a readable and writable fmi2FMUstate.
+        let existing = unsafe { *state };
+        if !existing.is_null() {
+            if let Some(target) = component.state_mut(existing) {
+                *target = *saved;
+                return Status::Ok;
+            }
+        }
+        // SAFETY: as above.
+        unsafe { *state = component.add_state(saved) };
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2DeSerializeFMUstate", ANY, body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    _vu: *const Fmi2ValueReference,
+    _nu: usize,
+    _vk: *const Fmi2ValueReference,
+    _nk: usize,
+    _dvk: *const f64,
+    _dvu: *mut f64,
+) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi2GetDirectionalDerivative", GETTERS, |component| {
+            component.instance.fail(
+                "directional derivatives are not provided (providesDirectionalDerivative = false)",
+            )
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    order: *const c_int,
+    value: *const f64,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `nvr` elements each per the standard; null checked.
+        let (Some(vrs), Some(orders), Some(values)) = (
+            unsafe { slice(vr, nvr) },
+            unsafe { slice(order, nvr) },
+            unsafe { slice(value, nvr) },
+        ) else {
+            return bad_pointer(&mut component.instance, "vr, order or value");
+        };
+        component
+            .instance
+            .set_input_derivatives(vrs, orders, values)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2SetRealInputDerivatives", SETTERS, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    order: *const c_int,
+    value: *mut f64,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `nvr` elements each per the standard; null checked.
+        let (Some(vrs), Some(orders), Some(out)) = (
+            unsafe { slice(vr, nvr) },
+            unsafe { slice(order, nvr) },
+            unsafe { slice_mut(value, nvr) },
+        ) else {
+            return bad_pointer(&mut component.instance, "vr, order or value");
+        };
+        component.instance.get_output_derivatives(vrs, orders, out)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2GetRealOutputDerivatives", OUTPUT_DERIVATIVES, body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior: Fmi2Boolean,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        component
+            .instance
+            .do_step(
+                current_communication_point,
+                communication_step_size,
+                DiscardPolicy::KeepPartialStep,
+            )
+            .status
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2DoStep", ModeSet::of(&[Cmpl]), body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+    // Only valid after fmi2DoStep returned fmi2Pending, which this synchronous FMU never does.
+    // SAFETY: checked by `call`.
+    unsafe { call(c, "fmi2CancelStep", ModeSet::of(&[]), |_| Status::Error) }
+}
+
+const FMI2_DO_STEP_STATUS: c_int = 0;
+const FMI2_PENDING_STATUS: c_int = 1;
+const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
+const FMI2_TERMINATED: c_int = 3;
+
+fn status_kind_name(kind: c_int) -> String {
+    match kind {
+        FMI2_DO_STEP_STATUS => "fmi2DoStepStatus".into(),
+        FMI2_PENDING_STATUS => "fmi2PendingStatus".into(),
+        FMI2_LAST_SUCCESSFUL_TIME => "fmi2LastSuccessfulTime".into(),
+        FMI2_TERMINATED => "fmi2Terminated".into(),
+        other => format!("status kind {other}"),
+    }
+}
+
+/// A status the FMU cannot give: Discard, as the standard prescribes, with a reason.
+fn status_not_available(instance: &mut Instance, kind: c_int, function: &str) -> Status {
+    instance.log(
+        Status::Discard,
+        crate::logging::LogCategory::StatusDiscard,
+        &format!(
+            "{} is not available through {function} (this FMU runs synchronously)",
+            status_kind_name(kind)
+        ),
+    );
+    Status::Discard
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut Fmi2Status,
+) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi2GetStatus", STATUS_GETTERS, |component| {
+            status_not_available(&mut component.instance, kind, "fmi2GetStatus")
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut f64,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
+            return status_not_available(&mut component.instance, kind, "fmi2GetRealStatus");
+        }
+        if value.is_null() {
+            return bad_pointer(&mut component.instance, "value");
+        }
+        // SAFETY: non-null, per the standard a writable fmi2Real.
+        unsafe { *value = component.instance.last_successful_time() };
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2GetRealStatus", STATUS_GETTERS, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut c_int,
+) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi2GetIntegerStatus", STATUS_GETTERS, |component| {
+            status_not_available(&mut component.instance, kind, "fmi2GetIntegerStatus")
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        if kind != FMI2_TERMINATED {
+            return status_not_available(&mut component.instance, kind, "fmi2GetBooleanStatus");
+        }
+        if value.is_null() {
+            return bad_pointer(&mut component.instance, "value");
+        }
+        // After leaving the mechanism's range the FMU cannot go on from its own state,
+        // so it asks to terminate (masters that saved a state restore it instead).
+        // SAFETY: non-null, per the standard a writable fmi2Boolean.
+        unsafe {
+            *value = if component.instance.wants_termination() {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            }
+        };
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2GetBooleanStatus", STATUS_GETTERS, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut *const c_char,
+) -> Fmi2Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi2GetStringStatus", STATUS_GETTERS, |component| {
+            status_not_available(&mut component.instance, kind, "fmi2GetStringStatus")
+        })
+    }
+}
+
+/// Model Exchange functions: exported because the standard asks every FMU to
+/// export all of them; this FMU is Co-Simulation only, so each is an error.
+macro_rules! model_exchange_stubs {
+    ($($name:ident($($arg:ident: $ty:ty),*);)*) => {$(
+        /// Model Exchange is not supported: logs and returns fmi2Error.
+        ///
+        /// # Safety
+        /// `c` null or from `fmi2Instantiate`.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: Fmi2Component, $(_: $ty),*) -> Fmi2Status {
+            // SAFETY: checked by `call`.
+            unsafe {
+                call(c, stringify!($name), ANY, |component| {
+                    component.instance.fail("Model Exchange is not supported by this FMU (Co-Simulation only)")
+                })
+            }
+        }
+    )*};
+}
+
+model_exchange_stubs! {
+    fmi2EnterEventMode();
+    fmi2NewDiscreteStates(event_info: *mut c_void);
+    fmi2EnterContinuousTimeMode();
+    fmi2CompletedIntegratorStep(no_set: Fmi2Boolean, enter_event_mode: *mut Fmi2Boolean, terminate: *mut Fmi2Boolean);
+    fmi2SetTime(time: f64);
+    fmi2SetContinuousStates(x: *const f64, nx: usize);
+    fmi2GetDerivatives(derivatives: *mut f64, nx: usize);
+    fmi2GetEventIndicators(indicators: *mut f64, ni: usize);
+    fmi2GetContinuousStates(x: *mut f64, nx: usize);
+    fmi2GetNominalsOfContinuousStates(nominals: *mut f64, nx: usize);
+}
