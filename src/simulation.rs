@@ -348,3 +348,233 @@ impl Simulation {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::InputDerivatives;
+    use crate::model::Parameters;
+
+    const NO_DERIVATIVES: InputDerivatives = [[None; 6]; 2];
+
+    fn settings(sweep_amplitude: [f64; 3]) -> BaseSettings {
+        BaseSettings {
+            velocity_source: VelocitySource::FromDisplacement,
+            extrapolation_order: 2,
+            sweep: Sweep {
+                amplitude: sweep_amplitude,
+                start_frequency: 0.0,
+                end_frequency: 30.0,
+                duration: 2.0,
+            },
+        }
+    }
+
+    fn adaptive(rtol: f64, atol: f64) -> Solver {
+        Solver::DormandPrince45(DormandPrince45::new(rtol, [atol; STATE_SIZE], 0.1))
+    }
+
+    /// A fixed-step Dormand-Prince run: a tolerance so loose that no step is
+    /// rejected, and the maximum step as the step.
+    fn dopri_fixed(step: f64) -> Solver {
+        Solver::DormandPrince45(
+            DormandPrince45::new(1e12, [1e12; STATE_SIZE], step).with_initial_step(step),
+        )
+    }
+
+    fn displaced_start(isolator: &Isolator) -> StartCondition {
+        let q = isolator.static_equilibrium(0.0).unwrap().relative_pose;
+        StartCondition::Relative {
+            pose: [q[0] + 0.3e-3, q[1] + 1.5e-3, q[2] + 0.02],
+            velocity: [0.0; 3],
+        }
+    }
+
+    fn simulate(
+        parameters: Parameters,
+        base: BaseSettings,
+        solver: Solver,
+        start: Option<StartCondition>,
+        end: f64,
+        communication_step: f64,
+    ) -> Vec<Simulation> {
+        let isolator = Isolator::new(parameters).unwrap();
+        let start = start.unwrap_or_else(|| displaced_start(&isolator));
+        let (mut simulation, _) = Simulation::start(
+            isolator,
+            base,
+            solver,
+            0.0,
+            BaseInputs::default(),
+            &NO_DERIVATIVES,
+            start,
+        )
+        .unwrap();
+        let steps = (end / communication_step).round() as usize;
+        let mut history = vec![simulation.clone()];
+        for k in 0..steps {
+            simulation.set_inputs(BaseInputs::default(), &NO_DERIVATIVES);
+            simulation
+                .advance((k + 1) as f64 * communication_step)
+                .unwrap();
+            history.push(simulation.clone());
+        }
+        history
+    }
+
+    fn total_energy(simulation: &Simulation) -> (f64, f64) {
+        let e = simulation.evaluate().unwrap();
+        (
+            e.kinetic_energy + e.potential_energy,
+            e.kinetic_energy + e.potential_energy + e.dissipated_energy - e.base_work,
+        )
+    }
+
+    #[test]
+    fn undamped_free_motion_conserves_energy_over_ten_seconds() {
+        let parameters = Parameters {
+            hinge_damping: [0.0; 3],
+            ..Parameters::default()
+        };
+        let runs = simulate(
+            parameters,
+            settings([0.0; 3]),
+            adaptive(1e-13, 1e-15),
+            None,
+            10.0,
+            1e-2,
+        );
+        let (initial, _) = total_energy(&runs[0]);
+        let mut worst: f64 = 0.0;
+        let mut kinetic_max: f64 = 0.0;
+        for simulation in &runs {
+            let (energy, _) = total_energy(simulation);
+            worst = worst.max((energy - initial).abs());
+            kinetic_max = kinetic_max.max(simulation.evaluate().unwrap().kinetic_energy);
+        }
+        // Relative to the total energy (elastic + gravitational + kinetic).
+        assert!(
+            worst <= 1e-9 * initial.abs(),
+            "energy drift {worst:.3e} J of {initial:.6e} J"
+        );
+        // Not vacuous: the platform really moved (kinetic energy comparable to the drift scale).
+        assert!(kinetic_max > 1e-4, "kinetic {kinetic_max}");
+    }
+
+    #[test]
+    fn dissipated_energy_and_base_work_close_the_balance_under_excitation() {
+        let runs = simulate(
+            Parameters::default(),
+            settings([0.35e-3, 0.225e-3, 0.01]),
+            adaptive(1e-12, 1e-14),
+            None,
+            4.0,
+            1e-3,
+        );
+        let (_, initial) = total_energy(&runs[0]);
+        let last = runs.last().unwrap().evaluate().unwrap();
+        assert!(
+            last.dissipated_energy > 1e-4 && last.base_work.abs() > 1e-5,
+            "{last:?}"
+        );
+        for simulation in &runs {
+            let (_, balance) = total_energy(simulation);
+            assert!(
+                (balance - initial).abs() <= 1e-9 * initial.abs(),
+                "balance off by {:.3e} J",
+                balance - initial
+            );
+        }
+    }
+
+    fn final_pose(solver: Solver, communication_step: f64) -> [f64; 3] {
+        let runs = simulate(
+            Parameters::default(),
+            settings([0.35e-3, 0.225e-3, 0.01]),
+            solver,
+            None,
+            1.0,
+            communication_step,
+        );
+        let p = runs.last().unwrap().platform().pose;
+        [p[0], p[1], p[2]]
+    }
+
+    fn error(a: [f64; 3], b: [f64; 3]) -> f64 {
+        // Pitch weighed by the lever of a platform hinge (the pose error in metres).
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (17e-3 * (a[2] - b[2])).powi(2)).sqrt()
+    }
+
+    #[test]
+    fn rk4_and_fixed_step_dopri_converge_with_their_orders_on_this_model() {
+        let reference = final_pose(adaptive(1e-13, 1e-16), 1e-2);
+        for (name, make, order) in [("RK4", Rk4::new as fn(f64) -> Rk4<STATE_SIZE>, 4.0)] {
+            let coarse = error(final_pose(Solver::RungeKutta4(make(2e-3)), 1e-2), reference);
+            let fine = error(final_pose(Solver::RungeKutta4(make(1e-3)), 1e-2), reference);
+            let measured = (coarse / fine).log2();
+            eprintln!("{name}: order {measured:.3} ({coarse:.3e} -> {fine:.3e})");
+            assert!(
+                (measured - order).abs() < 0.3,
+                "{name}: order {measured:.3} ({coarse:.3e} -> {fine:.3e})"
+            );
+        }
+        let coarse = error(final_pose(dopri_fixed(4e-3), 1e-2), reference);
+        let fine = error(final_pose(dopri_fixed(2e-3), 1e-2), reference);
+        let measured = (coarse / fine).log2();
+        eprintln!("DOPRI5: order {measured:.3} ({coarse:.3e} -> {fine:.3e})");
+        assert!(
+            (measured - 5.0).abs() < 0.4,
+            "DOPRI5: order {measured:.3} ({coarse:.3e} -> {fine:.3e})"
+        );
+    }
+
+    #[test]
+    fn adaptive_method_meets_its_tolerance_against_a_much_tighter_reference() {
+        // Long communication steps, so that the tolerance, not the step, limits the error.
+        let reference = final_pose(adaptive(1e-13, 1e-16), 0.1);
+        let mut previous = f64::INFINITY;
+        for tolerance in [1e-5, 1e-7, 1e-9] {
+            let pose = final_pose(adaptive(tolerance, tolerance * 1e-2), 0.1);
+            let e = error(pose, reference);
+            eprintln!("tolerance {tolerance:e}: error {e:.3e} m");
+            // Global error within a modest multiple of tolerance x displacement scale (1e-2 m).
+            assert!(
+                e <= 10.0 * tolerance * 1e-2,
+                "tolerance {tolerance:e}: error {e:.3e} m"
+            );
+            assert!(e < previous, "error did not fall with the tolerance");
+            previous = e;
+        }
+    }
+
+    #[test]
+    fn a_pose_out_of_range_stops_the_step_at_the_last_good_time() {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        // Start far down with a large downward velocity: the platform hits the base.
+        let start = StartCondition::Relative {
+            pose: [0.0, -15e-3, 0.0],
+            velocity: [0.0, -3.0, 0.0],
+        };
+        let (mut simulation, _) = Simulation::start(
+            isolator,
+            settings([0.0; 3]),
+            adaptive(1e-8, 1e-10),
+            0.0,
+            BaseInputs::default(),
+            &NO_DERIVATIVES,
+            start,
+        )
+        .unwrap();
+        let failure = simulation.advance(0.1).unwrap_err();
+        assert!(failure.out_of_range);
+        assert!(failure.last_good_time > 0.0 && failure.last_good_time < 0.1);
+        assert_eq!(simulation.time, failure.last_good_time);
+        // The state at the last good time is still valid.
+        assert!(simulation.evaluate().is_ok());
+        assert!(
+            failure.reason.contains("leg") || failure.reason.contains("base"),
+            "{}",
+            failure.reason
+        );
+    }
+}

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Command 2 of the README: every test, Rust and fmpy, installing what it needs.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+echo "== formatting and lints"
+cargo fmt --all -- --check
+cargo clippy --release --quiet --workspace --all-targets -- -D warnings
+echo "== building the FMUs"
+"$root/scripts/build-fmus.sh"
+echo "== Rust tests (unit, model-description, fmi-rs importer)"
+cargo test --release --workspace
+echo "== fmpy tests"
+python="$("$root/scripts/venv.sh")"
+"$python" -m pytest -q "$root/tests/python"
