@@ -255,7 +255,36 @@ impl Simulation {
 
     /// Takes the master's inputs at the current time: records them and
     /// rebuilds the base motion from here on.
+    ///
+    /// Where the new inputs move the base pose at this instant (the master's
+    /// value differs from where the extrapolation of the last step ended),
+    /// the base does the work of that jump: the change of elastic energy is
+    /// added to the base work, so the energy balance stays closed.
     pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
+        let energy_before = if self.history.is_empty() {
+            None
+        } else {
+            let base = self.base_motion(self.time);
+            let q = self
+                .isolator
+                .relative_pose(&self.platform().pose, &base.pose);
+            self.isolator.elastic(q).ok().map(|e| (base.pose, e.energy))
+        };
+        self.record_and_reconstruct(inputs, derivatives);
+        if let Some((pose_before, energy_before)) = energy_before {
+            let base = self.base_motion(self.time);
+            if base.pose != pose_before {
+                let q = self
+                    .isolator
+                    .relative_pose(&self.platform().pose, &base.pose);
+                if let Ok(elastic) = self.isolator.elastic(q) {
+                    self.state[state_index::BASE_WORK] += elastic.energy - energy_before;
+                }
+            }
+        }
+    }
+
+    fn record_and_reconstruct(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
         self.history.record(BaseSample {
             time: self.time,
             pose: inputs.pose,
@@ -487,6 +516,49 @@ mod tests {
         }
     }
 
+    #[test]
+    fn energy_balance_holds_for_sampled_displacement_inputs_too() {
+        // Inputs given at communication points only: the base jumps where the
+        // extrapolation of a step ends off the next sample; that work counts too.
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        let start = displaced_start(&isolator);
+        let (mut simulation, _) = Simulation::start(
+            isolator,
+            settings([0.0; 3]),
+            adaptive(1e-12, 1e-14),
+            0.0,
+            BaseInputs::default(),
+            &NO_DERIVATIVES,
+            start,
+        )
+        .unwrap();
+        let (_, initial) = total_energy(&simulation);
+        let h = 2e-3;
+        let mut jumps = 0.0;
+        for k in 0..1000 {
+            let t = k as f64 * h;
+            let inputs = BaseInputs {
+                pose: [
+                    0.3e-3 * (7.0 * t).sin(),
+                    0.2e-3 * (20.0 * t).sin(),
+                    0.01 * (13.0 * t).cos(),
+                ],
+                velocity: [0.0; 3],
+            };
+            let before = simulation.base_motion(t).pose;
+            simulation.set_inputs(inputs, &NO_DERIVATIVES);
+            jumps += (simulation.base_motion(t).pose[1] - before[1]).abs();
+            simulation.advance(t + h).unwrap();
+            let (_, balance) = total_energy(&simulation);
+            assert!(
+                (balance - initial).abs() <= 1e-9 * initial.abs(),
+                "step {k}: balance off by {:.3e} J",
+                balance - initial
+            );
+        }
+        assert!(jumps > 1e-6, "the test must contain pose jumps ({jumps})");
+    }
+
     fn final_pose(solver: Solver, communication_step: f64) -> [f64; 3] {
         let runs = simulate(
             Parameters::default(),
@@ -508,16 +580,20 @@ mod tests {
     #[test]
     fn rk4_and_fixed_step_dopri_converge_with_their_orders_on_this_model() {
         let reference = final_pose(adaptive(1e-13, 1e-16), 1e-2);
-        for (name, make, order) in [("RK4", Rk4::new as fn(f64) -> Rk4<STATE_SIZE>, 4.0)] {
-            let coarse = error(final_pose(Solver::RungeKutta4(make(2e-3)), 1e-2), reference);
-            let fine = error(final_pose(Solver::RungeKutta4(make(1e-3)), 1e-2), reference);
-            let measured = (coarse / fine).log2();
-            eprintln!("{name}: order {measured:.3} ({coarse:.3e} -> {fine:.3e})");
-            assert!(
-                (measured - order).abs() < 0.3,
-                "{name}: order {measured:.3} ({coarse:.3e} -> {fine:.3e})"
-            );
-        }
+        let coarse = error(
+            final_pose(Solver::RungeKutta4(Rk4::new(2e-3)), 1e-2),
+            reference,
+        );
+        let fine = error(
+            final_pose(Solver::RungeKutta4(Rk4::new(1e-3)), 1e-2),
+            reference,
+        );
+        let measured = (coarse / fine).log2();
+        eprintln!("RK4: order {measured:.3} ({coarse:.3e} -> {fine:.3e})");
+        assert!(
+            (measured - 4.0).abs() < 0.3,
+            "RK4: order {measured:.3} ({coarse:.3e} -> {fine:.3e})"
+        );
         let coarse = error(final_pose(dopri_fixed(4e-3), 1e-2), reference);
         let fine = error(final_pose(dopri_fixed(2e-3), 1e-2), reference);
         let measured = (coarse / fine).log2();

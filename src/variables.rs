@@ -593,7 +593,7 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     output(Var::EnergyPotential, "energy.potential", Some("J"), Feedthrough::BasePose, "Elastic energy of the hinges plus gravitational energy m g Y of the payload"),
     output(Var::EnergyKinetic, "energy.kinetic", Some("J"), Feedthrough::None, "Kinetic energy of the payload"),
     output(Var::EnergyDissipated, "energy.dissipated", Some("J"), Feedthrough::None, "Energy dissipated by all dampers since the start"),
-    output(Var::EnergyBaseWork, "energy.baseWork", Some("J"), Feedthrough::None, "Work done by the base on the isolator since the start (kinetic + potential + dissipated - baseWork is constant)"),
+    output(Var::EnergyBaseWork, "energy.baseWork", Some("J"), Feedthrough::None, "Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged)"),
     hinge(Var::Leg1Alpha, "leg[1].alpha", "Angle of hinge I of leg 1"),
     hinge(Var::Leg1Beta, "leg[1].beta", "Angle of hinge II of leg 1"),
     hinge(Var::Leg1Gamma, "leg[1].gamma", "Angle of hinge III of leg 1"),
@@ -688,8 +688,17 @@ mod groups {
     pub const START_VELOCITY: &[Var] = &[Q0Vx, Q0Vy, Q0Omega];
     pub const BASE_POSE: &[Var] = &[BaseX, BaseY, BaseTheta];
     pub const BASE_VELOCITY: &[Var] = &[BaseVx, BaseVy, BaseOmega];
-    /// What sets the base velocity at the start: the built-in sweep's rate at
-    /// t = 0 and, with velocity from inputs, the velocity inputs.
+    /// The built-in sweep.
+    pub const SWEEP: &[Var] = &[
+        ExcitationAmplitudeX,
+        ExcitationAmplitudeY,
+        ExcitationAmplitudeTheta,
+        ExcitationFStart,
+        ExcitationFEnd,
+        ExcitationDuration,
+    ];
+    /// What sets the base velocity at the start: the sweep's rate at t = 0
+    /// and, with velocity from inputs, the velocity inputs.
     pub const BASE_RATE: &[Var] = &[
         ExcitationAmplitudeX,
         ExcitationAmplitudeY,
@@ -707,20 +716,29 @@ fn sorted(mut vars: Vec<Var>) -> Vec<Var> {
     vars
 }
 
-/// Knowns an output depends on directly at a communication point: inputs and
-/// parameters (the FMU's state is implied). FMI 2.0 lists only the inputs.
+/// Knowns an output depends on directly at a communication point: inputs,
+/// parameters and time (the FMU's state is implied). FMI 2.0 lists only the
+/// inputs and time, its knowns at communication points.
 pub fn output_dependencies(output: Var) -> Vec<Var> {
     use groups::*;
     use Var::*;
     let info = output.info();
     debug_assert_eq!(info.causality, Causality::Output);
     let mut vars: Vec<Var> = Vec::new();
+    // The base motion is the reconstructed inputs plus the built-in sweep at the current time.
+    let base_motion_settings = [Time, BaseVelocitySource, InputExtrapolationOrder];
     match info.feedthrough {
         Feedthrough::None => {}
-        Feedthrough::BasePose => vars.extend_from_slice(BASE_POSE),
+        Feedthrough::BasePose => {
+            vars.extend_from_slice(BASE_POSE);
+            vars.extend_from_slice(&base_motion_settings);
+            vars.extend_from_slice(SWEEP);
+        }
         Feedthrough::BaseMotion => {
             vars.extend_from_slice(BASE_POSE);
             vars.extend_from_slice(BASE_VELOCITY);
+            vars.extend_from_slice(&base_motion_settings);
+            vars.extend_from_slice(SWEEP);
         }
     }
     match output {
@@ -728,7 +746,6 @@ pub fn output_dependencies(output: Var) -> Vec<Var> {
             vars.extend_from_slice(GEOMETRY);
             vars.extend_from_slice(STIFFNESS);
             vars.extend_from_slice(DAMPING);
-            vars.push(BaseVelocitySource);
             match output {
                 PlatformAx | PlatformAy => vars.extend_from_slice(LOAD),
                 PlatformAlpha => vars.push(Inertia),

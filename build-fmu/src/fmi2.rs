@@ -1,0 +1,193 @@
+//! The FMI 2.0 `modelDescription.xml`.
+
+use std::io;
+
+use coupled_isolator::logging::MODEL_IDENTIFIER;
+use coupled_isolator::variables::{
+    initial_dependencies, output_dependencies, Causality, ValueType, Variable, ENUMERATION_TYPES,
+    VARIABLES,
+};
+
+use crate::format::{
+    causality_name, fmi2_index, initial_name, is_initial_known, space_separated, start_text,
+    variability_name, xml_double, xml_integer,
+};
+use crate::xml::{
+    default_experiment, document, element_with_children, empty_element, log_categories,
+    root_attributes, unit_definitions, Attributes, XmlWriter,
+};
+use crate::FmiVersion;
+
+/// The FMI 2.0 Co-Simulation `modelDescription.xml`, generated from the
+/// variable table. Deterministic.
+pub fn fmi2_model_description() -> String {
+    document(|writer| {
+        element_with_children(
+            writer,
+            "fmiModelDescription",
+            &root_attributes(FmiVersion::Fmi2),
+            |writer| {
+                co_simulation(writer)?;
+                unit_definitions(writer)?;
+                type_definitions(writer)?;
+                log_categories(writer, FmiVersion::Fmi2)?;
+                default_experiment(writer)?;
+                model_variables(writer)?;
+                model_structure(writer)
+            },
+        )
+    })
+}
+
+fn co_simulation(writer: &mut XmlWriter) -> io::Result<()> {
+    let attributes: Attributes = vec![
+        ("modelIdentifier", MODEL_IDENTIFIER.to_owned()),
+        ("canHandleVariableCommunicationStepSize", "true".to_owned()),
+        // fmi2SetRealInputDerivatives feeds the base reconstruction.
+        ("canInterpolateInputs", "true".to_owned()),
+        // Platform pose derivatives of orders 1 and 2.
+        ("maxOutputDerivativeOrder", "2".to_owned()),
+        // The Rust allocator is used; the importer's callbacks may be NULL.
+        ("canNotUseMemoryManagementFunctions", "true".to_owned()),
+        ("canGetAndSetFMUstate", "true".to_owned()),
+        ("canSerializeFMUstate", "true".to_owned()),
+    ];
+    empty_element(writer, "CoSimulation", &attributes)
+}
+
+fn type_definitions(writer: &mut XmlWriter) -> io::Result<()> {
+    element_with_children(writer, "TypeDefinitions", &vec![], |writer| {
+        for enumeration in &ENUMERATION_TYPES {
+            let attributes = vec![
+                ("name", enumeration.name.to_owned()),
+                ("description", enumeration.description.to_owned()),
+            ];
+            element_with_children(writer, "SimpleType", &attributes, |writer| {
+                element_with_children(writer, "Enumeration", &vec![], |writer| {
+                    for (name, value, description) in enumeration.items {
+                        let attributes = vec![
+                            ("name", (*name).to_owned()),
+                            ("value", value.to_string()),
+                            ("description", (*description).to_owned()),
+                        ];
+                        empty_element(writer, "Item", &attributes)?;
+                    }
+                    Ok(())
+                })
+            })?;
+        }
+        Ok(())
+    })
+}
+
+fn model_variables(writer: &mut XmlWriter) -> io::Result<()> {
+    element_with_children(writer, "ModelVariables", &vec![], |writer| {
+        for variable in &VARIABLES {
+            scalar_variable(writer, variable)?;
+        }
+        Ok(())
+    })
+}
+
+fn scalar_variable(writer: &mut XmlWriter, variable: &Variable) -> io::Result<()> {
+    let mut attributes: Attributes = vec![
+        ("name", variable.name.to_owned()),
+        // VRs are globally unique, so unique within each base type too.
+        ("valueReference", variable.id.vr().to_string()),
+        ("description", variable.description.to_owned()),
+        ("causality", causality_name(variable.causality).to_owned()),
+        ("variability", variability_name(variable).to_owned()),
+    ];
+    if let Some(initial) = initial_name(variable, FmiVersion::Fmi2) {
+        attributes.push(("initial", initial.to_owned()));
+    }
+    element_with_children(writer, "ScalarVariable", &attributes, |writer| {
+        let (element, type_attributes) = type_element(variable);
+        empty_element(writer, element, &type_attributes)
+    })
+}
+
+/// The type child of a ScalarVariable and its attributes, in schema order.
+fn type_element(variable: &Variable) -> (&'static str, Attributes) {
+    let mut attributes: Attributes = Vec::new();
+    let element = match variable.value_type {
+        ValueType::Real => {
+            if let Some(unit) = variable.unit {
+                attributes.push(("unit", unit.to_owned()));
+            }
+            if let Some(min) = variable.min {
+                attributes.push(("min", xml_double(min)));
+            }
+            if let Some(max) = variable.max {
+                attributes.push(("max", xml_double(max)));
+            }
+            "Real"
+        }
+        ValueType::Integer => {
+            if let Some(min) = variable.min {
+                attributes.push(("min", xml_integer(min)));
+            }
+            if let Some(max) = variable.max {
+                attributes.push(("max", xml_integer(max)));
+            }
+            "Integer"
+        }
+        ValueType::Boolean => "Boolean",
+        ValueType::Enumeration(enumeration) => {
+            attributes.push(("declaredType", enumeration.name.to_owned()));
+            "Enumeration"
+        }
+    };
+    if let Some(start) = start_text(variable) {
+        attributes.push(("start", start));
+    }
+    (element, attributes)
+}
+
+/// `<Outputs>` and `<InitialUnknowns>` (no Derivatives: a CS FMU without
+/// directional derivatives need not expose them).
+fn model_structure(writer: &mut XmlWriter) -> io::Result<()> {
+    let outputs: Vec<&Variable> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    element_with_children(writer, "ModelStructure", &vec![], |writer| {
+        element_with_children(writer, "Outputs", &vec![], |writer| {
+            for output in &outputs {
+                // In FMI 2.0 the knowns of a CS output at a communication
+                // point are the inputs (and states); parameters are not.
+                let inputs = output_dependencies(output.id)
+                    .into_iter()
+                    .filter(|known| {
+                        matches!(
+                            known.info().causality,
+                            Causality::Input | Causality::Independent
+                        )
+                    })
+                    .map(fmi2_index);
+                unknown(writer, fmi2_index(output.id), space_separated(inputs))?;
+            }
+            Ok(())
+        })?;
+        element_with_children(writer, "InitialUnknowns", &vec![], |writer| {
+            // Every output has initial="calculated", so every output is an
+            // initial unknown, listed in index order as the standard asks.
+            for output in &outputs {
+                let knowns = initial_dependencies(output.id)
+                    .into_iter()
+                    .filter(|known| is_initial_known(*known))
+                    .map(fmi2_index);
+                unknown(writer, fmi2_index(output.id), space_separated(knowns))?;
+            }
+            Ok(())
+        })
+    })
+}
+
+fn unknown(writer: &mut XmlWriter, index: u32, dependencies: String) -> io::Result<()> {
+    empty_element(
+        writer,
+        "Unknown",
+        &vec![("index", index.to_string()), ("dependencies", dependencies)],
+    )
+}

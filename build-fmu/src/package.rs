@@ -1,0 +1,73 @@
+//! The `.fmu` archive: a zip with the model description, the shared library
+//! under the standard platform folder and the documentation.
+
+use std::fs::{self, File};
+use std::io::{self, Write};
+use std::path::Path;
+
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+use crate::{documentation_html, FmiVersion};
+
+/// Zip entry of the model description.
+pub const ENTRY_MODEL_DESCRIPTION: &str = "modelDescription.xml";
+/// Zip entry of the documentation start page.
+pub const ENTRY_DOCUMENTATION: &str = "documentation/index.html";
+
+/// Writes the FMU for `version` to `out` (the archive file itself), with
+/// `shared_library` as `binaries/<platform>/CoupledIsolator.so`.
+///
+/// Entries use forward slashes, deflate, a fixed 1980-01-01 timestamp and
+/// fixed permissions, so the same inputs give the same bytes.
+pub fn package(version: FmiVersion, shared_library: &Path, out: &Path) -> io::Result<()> {
+    let library = fs::read(shared_library).map_err(|error| {
+        io::Error::new(
+            error.kind(),
+            format!(
+                "cannot read the shared library {}: {error}",
+                shared_library.display()
+            ),
+        )
+    })?;
+    let file = File::create(out).map_err(|error| {
+        io::Error::new(
+            error.kind(),
+            format!("cannot create {}: {error}", out.display()),
+        )
+    })?;
+    let mut archive = ZipWriter::new(file);
+    let options = SimpleFileOptions::DEFAULT
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::DEFAULT);
+    let regular = options.unix_permissions(0o644);
+    let executable = options.unix_permissions(0o755);
+
+    let model_description = version.model_description();
+    let documentation = documentation_html();
+    let entries: [(String, &[u8], SimpleFileOptions); 3] = [
+        (
+            ENTRY_MODEL_DESCRIPTION.to_owned(),
+            model_description.as_bytes(),
+            regular,
+        ),
+        (version.shared_library_entry(), &library, executable),
+        (
+            ENTRY_DOCUMENTATION.to_owned(),
+            documentation.as_bytes(),
+            regular,
+        ),
+    ];
+    for (name, contents, options) in entries {
+        archive.start_file(name, options).map_err(zip_error)?;
+        archive.write_all(contents)?;
+    }
+    archive.finish().map_err(zip_error)?.sync_all()
+}
+
+fn zip_error(error: zip::result::ZipError) -> io::Error {
+    match error {
+        zip::result::ZipError::Io(error) => error,
+        other => io::Error::other(other),
+    }
+}

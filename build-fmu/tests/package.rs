@@ -1,0 +1,110 @@
+//! Packaging into a temporary directory with a dummy library.
+
+use std::fs::{self, File};
+use std::io::Read;
+use std::path::Path;
+
+use build_fmu::{
+    documentation_html, package, FmiVersion, ENTRY_DOCUMENTATION, ENTRY_MODEL_DESCRIPTION,
+};
+use zip::{CompressionMethod, ZipArchive};
+
+const DUMMY_LIBRARY: &[u8] = b"\x7fELF not really a shared library";
+
+fn package_into(directory: &Path, version: FmiVersion) -> std::path::PathBuf {
+    let library = directory.join("libdummy.so");
+    fs::write(&library, DUMMY_LIBRARY).expect("write the dummy library");
+    let fmu = directory.join(format!("{}.fmu", version.folder_name()));
+    package(version, &library, &fmu).expect("package");
+    fmu
+}
+
+fn entries(fmu: &Path) -> Vec<(String, Vec<u8>, CompressionMethod)> {
+    let mut archive = ZipArchive::new(File::open(fmu).expect("open the FMU")).expect("a zip");
+    (0..archive.len())
+        .map(|position| {
+            let mut entry = archive.by_index(position).expect("entry");
+            let mut contents = Vec::new();
+            entry.read_to_end(&mut contents).expect("read entry");
+            (
+                entry.name().expect("UTF-8 entry name").into_owned(),
+                contents,
+                entry.compression(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn archives_hold_the_standard_paths() {
+    let directory = tempfile::tempdir().expect("temp dir");
+    for (version, binary) in [
+        (FmiVersion::Fmi2, "binaries/linux64/CoupledIsolator.so"),
+        (FmiVersion::Fmi3, "binaries/x86_64-linux/CoupledIsolator.so"),
+    ] {
+        let fmu = package_into(directory.path(), version);
+        let found = entries(&fmu);
+        let names: Vec<&str> = found.iter().map(|(name, _, _)| name.as_str()).collect();
+        assert_eq!(
+            names,
+            [ENTRY_MODEL_DESCRIPTION, binary, ENTRY_DOCUMENTATION]
+        );
+        assert!(names.iter().all(|name| !name.contains('\\')));
+        for (name, contents, compression) in &found {
+            assert_eq!(*compression, CompressionMethod::Deflated, "{name}");
+            let expected = match name.as_str() {
+                ENTRY_MODEL_DESCRIPTION => version.model_description().into_bytes(),
+                ENTRY_DOCUMENTATION => documentation_html().into_bytes(),
+                _ => DUMMY_LIBRARY.to_vec(),
+            };
+            assert!(*contents == expected, "{name} differs");
+        }
+    }
+}
+
+#[test]
+fn fmi_rs_reads_the_extracted_archives() {
+    let directory = tempfile::tempdir().expect("temp dir");
+    for version in FmiVersion::ALL {
+        let fmu = package_into(directory.path(), version);
+        let unzipped = directory
+            .path()
+            .join(format!("{}-unzipped", version.folder_name()));
+        fmi_rs::zip::extract_zip_archive(&fmu, &unzipped).expect("fmi-rs extracts the FMU");
+        assert!(unzipped.join(version.shared_library_entry()).is_file());
+        let md_path = unzipped.join(ENTRY_MODEL_DESCRIPTION);
+        match version {
+            FmiVersion::Fmi2 => {
+                let md = fmi_rs::model_description::fmi2::ModelDescription::from_path(&md_path)
+                    .expect("FMI 2.0 description");
+                assert!(md.validate().is_empty());
+            }
+            FmiVersion::Fmi3 => {
+                let md = fmi_rs::model_description::fmi3::ModelDescription::from_path(&md_path)
+                    .expect("FMI 3.0 description");
+                assert!(md.validate().is_empty());
+            }
+        }
+    }
+}
+
+#[test]
+fn packaging_is_reproducible() {
+    let first = tempfile::tempdir().expect("temp dir");
+    let second = tempfile::tempdir().expect("temp dir");
+    for version in FmiVersion::ALL {
+        let a = fs::read(package_into(first.path(), version)).expect("read");
+        let b = fs::read(package_into(second.path(), version)).expect("read");
+        assert!(a == b, "{version:?} archives differ between runs");
+    }
+}
+
+#[test]
+fn a_missing_library_is_a_clear_error() {
+    let directory = tempfile::tempdir().expect("temp dir");
+    let missing = directory.path().join("nope.so");
+    let error = package(FmiVersion::Fmi2, &missing, &directory.path().join("x.fmu"))
+        .expect_err("no library");
+    assert_eq!(error.kind(), std::io::ErrorKind::NotFound);
+    assert!(error.to_string().contains("nope.so"), "{error}");
+}

@@ -1,0 +1,195 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="CoupledIsolator" instantiationToken="{97414ac0-26a1-4b0b-8d2f-b7f65fc8bcbe}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="CoupledIsolator" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="SolverMethod" description="Integration method inside a communication step">
+      <Item name="DormandPrince45" value="1" description="Adaptive embedded Runge-Kutta 5(4) with error control (default)"/>
+      <Item name="RungeKutta4" value="2" description="Classical fixed-step Runge-Kutta 4, the paper&apos;s method"/>
+    </EnumerationType>
+    <EnumerationType name="BaseVelocitySource" description="Where the base velocity comes from">
+      <Item name="FromDisplacement" value="1" description="Derived from the displacement inputs across communication points (default)"/>
+      <Item name="FromInputs" value="2" description="Taken from the velocity inputs base.vx, base.vy, base.omega"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="State transitions, initialization results and step summaries"/>
+    <Category name="logNonlinearSystems" description="Newton iterations of the static equilibrium"/>
+    <Category name="logStatusWarning" description="Messages returned with status Warning"/>
+    <Category name="logStatusDiscard" description="Messages returned with status Discard (a step that left the mechanism&apos;s range)"/>
+    <Category name="logStatusError" description="Messages returned with status Error"/>
+    <Category name="logStatusFatal" description="Messages returned with status Fatal"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="l1" valueReference="1" description="Length of rod 1 (base hinge I to middle hinge II)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.012"/>
+    <Float64 name="l2" valueReference="2" description="Length of rod 2 (middle hinge II to platform hinge III)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.014"/>
+    <Float64 name="l3" valueReference="3" description="Half spacing of the two platform hinges of a leg pair" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.005"/>
+    <Float64 name="d0" valueReference="4" description="Distance of a leg pair&apos;s centre from the platform reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.012"/>
+    <Float64 name="h0" valueReference="5" description="Reference height that normalises the compression (deflection.compression = -deflection.y/h0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.02"/>
+    <Float64 name="alpha0" valueReference="6" description="Undeformed angle of hinge I (base)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" start="1.5079644737231006"/>
+    <Float64 name="beta0" valueReference="7" description="Undeformed angle of hinge II (between the rods)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" start="2.230530784048753"/>
+    <Float64 name="k1" valueReference="8" description="Torsional stiffness of hinge I" causality="parameter" variability="tunable" initial="exact" unit="N.m/rad" min="0" start="0.08827381610989848"/>
+    <Float64 name="k2" valueReference="9" description="Torsional stiffness of hinge II" causality="parameter" variability="tunable" initial="exact" unit="N.m/rad" min="0" start="0.02942460536996616"/>
+    <Float64 name="k3" valueReference="10" description="Torsional stiffness of hinge III" causality="parameter" variability="tunable" initial="exact" unit="N.m/rad" min="0" start="0.02157804393797519"/>
+    <Float64 name="c1" valueReference="11" description="Viscous damping of hinge I" causality="parameter" variability="tunable" initial="exact" unit="N.m.s/rad" min="0" start="0.00012"/>
+    <Float64 name="c2" valueReference="12" description="Viscous damping of hinge II" causality="parameter" variability="tunable" initial="exact" unit="N.m.s/rad" min="0" start="0.00012"/>
+    <Float64 name="c3" valueReference="13" description="Viscous damping of hinge III" causality="parameter" variability="tunable" initial="exact" unit="N.m.s/rad" min="0" start="0.00012"/>
+    <Float64 name="cx" valueReference="14" description="Extra viscous damping on the relative horizontal coordinate (paper Eq. 9)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" start="0"/>
+    <Float64 name="cy" valueReference="15" description="Extra viscous damping on the relative vertical coordinate (paper Eq. 9)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" start="0"/>
+    <Float64 name="ctheta" valueReference="16" description="Extra viscous damping on the relative pitch (paper Eq. 9)" causality="parameter" variability="tunable" initial="exact" unit="N.m.s/rad" min="0" start="0"/>
+    <Float64 name="m" valueReference="17" description="Payload mass (platform and load)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="1.086"/>
+    <Float64 name="I" valueReference="18" description="Rotational inertia of the payload about its reference point (its centre of mass)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.0002"/>
+    <Float64 name="g" valueReference="19" description="Gravitational acceleration, along -Y" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
+    <Boolean name="startAtEquilibrium" valueReference="20" description="Start at static equilibrium, at rest relative to the base; otherwise start at q0" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="q0.x" valueReference="21" description="Initial relative horizontal displacement (used when startAtEquilibrium = false)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="q0.y" valueReference="22" description="Initial relative vertical displacement, negative is compression (used when startAtEquilibrium = false)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-0.01"/>
+    <Float64 name="q0.theta" valueReference="23" description="Initial relative pitch (used when startAtEquilibrium = false)" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <Float64 name="q0.vx" valueReference="24" description="Initial relative horizontal velocity (used when startAtEquilibrium = false)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0"/>
+    <Float64 name="q0.vy" valueReference="25" description="Initial relative vertical velocity (used when startAtEquilibrium = false)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0"/>
+    <Float64 name="q0.omega" valueReference="26" description="Initial relative pitch rate (used when startAtEquilibrium = false)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
+    <Float64 name="excitation.amplitudeX" valueReference="27" description="Built-in sweep: amplitude of the horizontal base motion (0 = off)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="excitation.amplitudeY" valueReference="28" description="Built-in sweep: amplitude of the vertical base motion (0 = off)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="excitation.amplitudeTheta" valueReference="29" description="Built-in sweep: amplitude of the base pitch (0 = off)" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <Float64 name="excitation.fStart" valueReference="30" description="Built-in sweep: frequency at t = 0" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0" start="0"/>
+    <Float64 name="excitation.fEnd" valueReference="31" description="Built-in sweep: frequency at t = duration and after (equal to fStart: a harmonic)" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0" start="30"/>
+    <Float64 name="excitation.duration" valueReference="32" description="Built-in sweep: duration T of the linear sweep" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="60"/>
+    <Enumeration name="solver.method" valueReference="33" description="Integration method" causality="parameter" variability="fixed" declaredType="SolverMethod" initial="exact" start="1"/>
+    <Float64 name="solver.relativeTolerance" valueReference="34" description="Relative tolerance of the adaptive method (a tolerance from the master&apos;s setup replaces it)" causality="parameter" variability="fixed" initial="exact" min="0" start="1e-8"/>
+    <Float64 name="solver.absoluteTolerance" valueReference="35" description="Absolute tolerance of the adaptive method, in state units (m, rad, m/s, rad/s)" causality="parameter" variability="fixed" initial="exact" min="0" start="1e-10"/>
+    <Float64 name="solver.fixedStep" valueReference="36" description="Largest internal step of RungeKutta4 (each communication step is split into equal steps no larger)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.0001"/>
+    <Float64 name="solver.maxStep" valueReference="37" description="Largest internal step of the adaptive method" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.01"/>
+    <Enumeration name="baseVelocitySource" valueReference="38" description="Where the base velocity comes from" causality="parameter" variability="fixed" declaredType="BaseVelocitySource" initial="exact" start="1"/>
+    <Int32 name="inputExtrapolationOrder" valueReference="39" description="Order of the base-pose extrapolation inside a step when the velocity is derived from displacement (0 hold, 1 linear, 2 quadratic)" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="2"/>
+    <Float64 name="base.x" valueReference="40" description="Base horizontal displacement" causality="input" variability="continuous" initial="exact" unit="m" start="0"/>
+    <Float64 name="base.y" valueReference="41" description="Base vertical displacement" causality="input" variability="continuous" initial="exact" unit="m" start="0"/>
+    <Float64 name="base.theta" valueReference="42" description="Base pitch" causality="input" variability="continuous" initial="exact" unit="rad" start="0"/>
+    <Float64 name="base.vx" valueReference="43" description="Base horizontal velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous" initial="exact" unit="m/s" start="0"/>
+    <Float64 name="base.vy" valueReference="44" description="Base vertical velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous" initial="exact" unit="m/s" start="0"/>
+    <Float64 name="base.omega" valueReference="45" description="Base pitch rate (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous" initial="exact" unit="rad/s" start="0"/>
+    <Float64 name="platform.x" valueReference="46" description="Platform absolute horizontal displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="platform.y" valueReference="47" description="Platform absolute vertical displacement from the unloaded configuration" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="platform.theta" valueReference="48" description="Platform absolute pitch" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="platform.vx" valueReference="49" description="Platform absolute horizontal velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="platform.vy" valueReference="50" description="Platform absolute vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="platform.omega" valueReference="51" description="Platform absolute pitch rate" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="platform.ax" valueReference="52" description="Platform absolute horizontal acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="platform.ay" valueReference="53" description="Platform absolute vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="platform.alpha" valueReference="54" description="Platform absolute angular acceleration" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="deflection.x" valueReference="55" description="Relative horizontal displacement of the platform in the base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="deflection.y" valueReference="56" description="Relative vertical displacement in the base frame (negative is compression)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="deflection.theta" valueReference="57" description="Relative pitch of the platform against the base" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="deflection.compression" valueReference="58" description="Normalised compression Ycomp = -deflection.y / h0" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="base.fx" valueReference="59" description="Horizontal force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="base.fy" valueReference="60" description="Vertical force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="base.torque" valueReference="61" description="Torque the isolator puts on the base, about the base reference point" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="energy.potential" valueReference="62" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.kinetic" valueReference="63" description="Kinetic energy of the payload" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.dissipated" valueReference="64" description="Energy dissipated by all dampers since the start" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.baseWork" valueReference="65" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="leg[1].alpha" valueReference="66" description="Angle of hinge I of leg 1" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[1].beta" valueReference="67" description="Angle of hinge II of leg 1" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[1].gamma" valueReference="68" description="Angle of hinge III of leg 1" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[2].alpha" valueReference="69" description="Angle of hinge I of leg 2" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[2].beta" valueReference="70" description="Angle of hinge II of leg 2" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[2].gamma" valueReference="71" description="Angle of hinge III of leg 2" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[3].alpha" valueReference="72" description="Angle of hinge I of leg 3" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[3].beta" valueReference="73" description="Angle of hinge II of leg 3" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[3].gamma" valueReference="74" description="Angle of hinge III of leg 3" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[4].alpha" valueReference="75" description="Angle of hinge I of leg 4" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[4].beta" valueReference="76" description="Angle of hinge II of leg 4" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="leg[4].gamma" valueReference="77" description="Angle of hinge III of leg 4" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
+    <Output valueReference="48" dependencies=""/>
+    <Output valueReference="49" dependencies=""/>
+    <Output valueReference="50" dependencies=""/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 38 39 40 41 42 43 44 45"/>
+    <Output valueReference="53" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 38 39 40 41 42 43 44 45"/>
+    <Output valueReference="54" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 38 39 40 41 42 43 44 45"/>
+    <Output valueReference="55" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 38 39 40 41 42"/>
+    <Output valueReference="56" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 38 39 40 41 42"/>
+    <Output valueReference="57" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 38 39 40 41 42"/>
+    <Output valueReference="58" dependencies="0 1 2 3 4 5 6 7 27 28 29 30 31 32 38 39 40 41 42"/>
+    <Output valueReference="59" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 38 39 40 41 42 43 44 45"/>
+    <Output valueReference="60" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 38 39 40 41 42 43 44 45"/>
+    <Output valueReference="61" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 38 39 40 41 42 43 44 45"/>
+    <Output valueReference="62" dependencies="0 1 2 3 4 6 7 8 9 10 17 19 27 28 29 30 31 32 38 39 40 41 42"/>
+    <Output valueReference="63" dependencies="17 18"/>
+    <Output valueReference="64" dependencies=""/>
+    <Output valueReference="65" dependencies=""/>
+    <InitialUnknown valueReference="46" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="47" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="48" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="49" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="50" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="51" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="52" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="53" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="54" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="55" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="56" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="57" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="58" dependencies="1 2 3 4 5 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="59" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="60" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="61" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="62" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 40 41 42"/>
+    <InitialUnknown valueReference="63" dependencies="1 2 3 4 6 7 8 9 10 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 38 40 41 42 43 44 45"/>
+    <InitialUnknown valueReference="64" dependencies=""/>
+    <InitialUnknown valueReference="65" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>
