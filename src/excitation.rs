@@ -112,18 +112,21 @@ mod tests {
     #[test]
     fn phase_is_continuous_at_the_end_of_the_sweep() {
         let s = sweep();
-        let before = s.at(60.0 - 1e-9);
-        let after = s.at(60.0 + 1e-9);
+        // Across the end of the sweep the motion changes no faster than its velocity allows.
+        let gap = 2e-9;
+        let before = s.at(60.0 - gap / 2.0);
+        let after = s.at(60.0 + gap / 2.0);
         for axis in 0..3 {
+            let speed = s.amplitude[axis] * TAU * 30.0;
+            let acceleration = speed * TAU * 30.0;
             assert!(
-                (before.displacement[axis] - after.displacement[axis]).abs()
-                    < 1e-9 * s.amplitude[axis] * 200.0
+                (before.displacement[axis] - after.displacement[axis]).abs() <= 1.01 * speed * gap
             );
             assert!(
-                (before.velocity[axis] - after.velocity[axis]).abs()
-                    < 1e-6 * s.amplitude[axis] * 200.0
+                (before.velocity[axis] - after.velocity[axis]).abs() <= 1.01 * acceleration * gap
             );
         }
+        assert_eq!(s.phase(60.0).1, TAU * 30.0);
         // After the sweep the motion is a harmonic at the end frequency.
         let period = 1.0 / 30.0;
         let a = s.at(70.0);

@@ -666,12 +666,13 @@ impl Instance {
                 }
             }
             Err(failure) if failure.out_of_range => {
-                self.core.last_successful_time = failure.last_good_time;
-                self.core.range_left = true;
                 let rolled_back = if let Some(saved) = saved {
+                    // As before the call: the FMU's time and state are those at the step's start.
                     self.core.simulation = Some(saved);
                     format!("; the FMU is back at t = {time}, the start of the step")
                 } else {
+                    self.core.last_successful_time = failure.last_good_time;
+                    self.core.range_left = true;
                     self.core.mode = Mode::StepFailed;
                     format!("; the FMU stays at t = {}", failure.last_good_time)
                 };

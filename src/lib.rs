@@ -19,6 +19,7 @@
 pub mod excitation;
 mod ffi;
 pub mod fmi2;
+pub mod fmi3;
 pub mod input;
 pub mod instance;
 pub mod logging;

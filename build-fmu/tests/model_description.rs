@@ -121,8 +121,8 @@ fn fmi2_structure_problems(text: &str) -> Vec<String> {
                     continue;
                 };
                 let allowed = match list_name {
-                    // FMI 2.0 CS: the knowns of outputs are the inputs.
-                    "Outputs" => known.causality == C::Input,
+                    // FMI 2.0 CS: the knowns of outputs are the inputs and the independent variable.
+                    "Outputs" => matches!(known.causality, C::Input | C::Independent),
                     // Initial unknowns: inputs and initial="exact" variables.
                     _ => known.causality == C::Input || known.initial == Some(Initial::Exact),
                 };
@@ -282,8 +282,8 @@ fn fmi3_structure_problems(md: &fmi3::ModelDescription) -> Vec<String> {
                     continue;
                 };
                 let allowed = match list_name {
-                    // FMI 3.0: inputs and parameters are knowns of outputs.
-                    "Output" => matches!(known.causality, C::Input | C::Parameter),
+                    // FMI 3.0: inputs, parameters and the independent variable are knowns of outputs.
+                    "Output" => matches!(known.causality, C::Input | C::Parameter | C::Independent),
                     _ => known.causality == C::Input || known.initial == Some(Initial::Exact),
                 };
                 if !allowed {
@@ -379,14 +379,14 @@ fn fmi2_structure_checks_catch_mutations() {
     let cases = [
         // A parameter (index 2, l1) as a known of an output.
         (
-            "<Unknown index=\"63\" dependencies=\"41 42 43\"/>",
-            "<Unknown index=\"63\" dependencies=\"2 41 42 43\"/>",
+            "<Unknown index=\"63\" dependencies=\"1 41 42 43\"/>",
+            "<Unknown index=\"63\" dependencies=\"1 2 41 42 43\"/>",
             "not a known",
         ),
         // Descending dependencies.
         (
-            "<Unknown index=\"63\" dependencies=\"41 42 43\"/>",
-            "<Unknown index=\"63\" dependencies=\"43 42 41\"/>",
+            "<Unknown index=\"63\" dependencies=\"1 41 42 43\"/>",
+            "<Unknown index=\"63\" dependencies=\"1 43 42 41\"/>",
             "not ascending",
         ),
         // A start on a calculated output.

@@ -4,12 +4,11 @@ says what was wrong, and the process (and a fresh instance) goes on."""
 import math
 
 import pytest
-from fmpy.fmi2 import FMICallException as Fmi2CallException
-from fmpy.fmi3 import FMICallException as Fmi3CallException
+from fmpy.fmi1 import FMICallException
 
 from conftest import Instance
 
-ERRORS = (Fmi2CallException, Fmi3CallException)
+ERRORS = FMICallException
 
 
 def expect_error(instance, action, *fragments):

@@ -62,35 +62,47 @@ def sweep_start_values(frequency=5.0, amplitude=0.225e-3):
     return {"excitation.amplitudeY": amplitude, "excitation.fStart": frequency, "excitation.fEnd": frequency}
 
 
-def test_displacement_input_table_agrees_with_the_builtin_excitation(version):
-    """Base motion given only as displacements in an fmpy input table must give
-    the platform motion of the same motion given by the built-in excitation.
-
-    fmpy sets each input at the start of a step (linear interpolation of the
-    table, exact here because the table is sampled at the communication points);
-    inside the step the FMU extrapolates quadratically through the last three
-    points. The error of that reconstruction is O((2 pi f h)^2) in velocity, so
-    at f = 5 Hz and h = 1 ms the platform may deviate by a few 1e-4 of the
-    amplitude; the bound 1e-3 of the amplitude is that with a margin of ~3.
-    """
-    amplitude, frequency, h = 0.225e-3, 5.0, 1e-3
-    t = np.arange(0.0, 4.0 + h / 2, h)
+def table_versus_builtin(version, h, amplitude=0.225e-3, frequency=5.0, stop=8.0, settle=6.0):
+    """Max platform.y difference (over t >= settle, relative to the amplitude) between a
+    displacement-only input table and the same motion from the built-in excitation."""
+    t = np.arange(0.0, stop + h / 2, h)
     table = np.zeros(len(t), dtype=[("time", np.float64), ("base.y", np.float64)])
     table["time"] = t
     table["base.y"] = amplitude * np.sin(2 * np.pi * frequency * t)
-    from_table = simulate_fmu(fmu_path(version), stop_time=4.0, output_interval=h, input=table, output=["platform.y"])
+    from_table = simulate_fmu(fmu_path(version), stop_time=stop, output_interval=h, input=table, output=["platform.y"])
     builtin = simulate_fmu(
         fmu_path(version),
-        stop_time=4.0,
+        stop_time=stop,
         output_interval=h,
         start_values=sweep_start_values(frequency, amplitude),
         output=["platform.y"],
     )
-    error = np.max(np.abs(from_table["platform.y"] - builtin["platform.y"])) / amplitude
-    assert error < 1e-3, error
-    # And the input really moved the platform (not a vacuous agreement).
-    motion = np.ptp(builtin["platform.y"][len(t) // 2 :]) / amplitude
-    assert motion > 0.5, motion
+    late = builtin["time"] >= settle
+    difference = np.abs(from_table["platform.y"] - builtin["platform.y"])[late]
+    motion = np.ptp(builtin["platform.y"][late])
+    return np.max(difference) / amplitude, motion / amplitude
+
+
+def test_displacement_input_table_agrees_with_the_builtin_excitation(version):
+    """Base motion given only as displacements in an fmpy input table gives the
+    platform motion of the same motion from the built-in excitation.
+
+    fmpy sets each input at the start of a step (the table is sampled at the
+    communication points, so the values are exact); inside a step the FMU
+    extrapolates quadratically through the last three points, with an error of
+    O((omega h)^2) in velocity. The bound: at 5 Hz and h = 1 ms the platform
+    may differ by 5e-4 of the base amplitude (measured 1.5e-4), and halving
+    the step must quarter the difference (second order). The first step cannot
+    know the base velocity (one point), so the two runs start differently;
+    the comparison starts after that transient has decayed (t >= 6 s,
+    e^(-zeta omega_n t) < 1e-5).
+    """
+    fine, motion = table_versus_builtin(version, 1e-3)
+    coarse, _ = table_versus_builtin(version, 2e-3)
+    assert fine < 5e-4, fine
+    assert 3.0 < coarse / fine < 5.0, (coarse, fine)
+    # The input really moved the platform (not a vacuous agreement).
+    assert motion > 0.2, motion  # peak-to-peak over amplitude: transmissibility ~0.17 at 5 Hz
 
 
 def run(version, steps, start_values, names):
@@ -200,10 +212,11 @@ def test_two_instances_side_by_side_share_nothing(version):
     a, b = Instance(version, "a"), Instance(version, "b")
     a.initialize(three_axis())
     b.initialize(soft)
-    rows_a, rows_b = [], []
-    for k in range(500):
-        a.step(k * 1e-3, 1e-3)
-        b.step(k * 1e-3, 1e-3)
+    rows_a, rows_b, time = [], [], 0.0
+    for _ in range(500):
+        a.step(time, 1e-3)
+        b.step(time, 1e-3)
+        time += 1e-3  # the same communication points as run()
         rows_a.append(a.get(*NAMES))
         rows_b.append(b.get(*NAMES))
     assert np.array_equal(np.array(rows_a), alone_a)

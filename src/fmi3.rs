@@ -1,0 +1,1170 @@
+//! The FMI 3.0 Co-Simulation C API: a thin translation onto [`Instance`].
+//!
+//! Every export runs inside [`with_component`] (pointer check, mode check,
+//! panic guard) and checks each array pointer before use. The allowed modes
+//! per function are the FMI 3.0 state machine for a Co-Simulation FMU without
+//! Event Mode (`notes/fmi-reference.md` B.1). All 75 functions of
+//! `fmi3Functions.h` are exported; those for interface types or capabilities
+//! this FMU does not have log the reason and return `fmi3Error`.
+//!
+//! Mode mapping: FMI 3.0 has no "step failed" state. A discarded step is
+//! rolled back ([`DiscardPolicy::RollBack`]), so the instance stays in Step
+//! Mode. [`Mode::Error`] is FMI 3.0's Terminated-after-error ("If any
+//! function called in super state FMUStateSettable returns fmi3Error, the FMU
+//! enters state Terminated"): getters (for debugging), Reset, FreeInstance,
+//! SetDebugLogging and the FMU-state functions remain allowed.
+
+#![allow(non_snake_case)]
+
+use crate::ffi::{self, slice, slice_mut, string, with_component, Api, Component};
+use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
+use crate::logging::MODEL_IDENTIFIER;
+use std::ffi::{c_char, c_int, c_void};
+
+type Fmi3Status = c_int;
+type Fmi3Boolean = bool;
+type Fmi3Instance = *mut c_void;
+type Fmi3InstanceEnvironment = *mut c_void;
+type Fmi3FmuState = *mut c_void;
+type Fmi3ValueReference = u32;
+type Fmi3Float64 = f64;
+type Fmi3Int32 = i32;
+type Fmi3Int64 = i64;
+type Fmi3Byte = u8;
+type Fmi3String = *const c_char;
+/// `fmi3Binary`: `const fmi3Byte*`.
+type Fmi3Binary = *const Fmi3Byte;
+/// `fmi3Clock`: `bool`.
+type Fmi3Clock = bool;
+/// `fmi3DependencyKind` and `fmi3IntervalQualifier` are C enums (int-sized).
+type Fmi3Enum = c_int;
+
+/// `fmi3LogMessageCallback`: not variadic, the message is plain text.
+type Fmi3LogMessageCallback = unsafe extern "C" fn(
+    instance_environment: Fmi3InstanceEnvironment,
+    status: Fmi3Status,
+    category: Fmi3String,
+    message: Fmi3String,
+);
+
+/// `fmi3IntermediateUpdateCallback` (accepted, never called: this FMU has
+/// no intermediate-update variables and never returns early).
+type Fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
+    instance_environment: Fmi3InstanceEnvironment,
+    intermediate_update_time: Fmi3Float64,
+    intermediate_variable_set_requested: Fmi3Boolean,
+    intermediate_variable_get_allowed: Fmi3Boolean,
+    intermediate_step_finished: Fmi3Boolean,
+    can_return_early: Fmi3Boolean,
+    early_return_requested: *mut Fmi3Boolean,
+    early_return_time: *mut Fmi3Float64,
+);
+
+/// `fmi3ClockUpdateCallback` (Scheduled Execution, unsupported).
+type Fmi3ClockUpdateCallback = unsafe extern "C" fn(instance_environment: Fmi3InstanceEnvironment);
+/// `fmi3LockPreemptionCallback` / `fmi3UnlockPreemptionCallback`.
+type Fmi3PreemptionCallback = unsafe extern "C" fn();
+
+/// The importer's logger and environment, kept for the instance's lifetime.
+struct Fmi3Sink {
+    logger: Fmi3LogMessageCallback,
+    environment: Fmi3InstanceEnvironment,
+}
+
+impl LogSink for Fmi3Sink {
+    fn log(&self, status: Status, category: &str, message: &str) {
+        let category = ffi::c_string(category);
+        // FMI 3.0 reads `#<vr>#` in messages as a variable reference; a literal '#' is "##".
+        let message = ffi::c_string(&message.replace('#', "##"));
+        // SAFETY: the importer promised a valid callback for the instance's lifetime; both strings are NUL-terminated.
+        unsafe {
+            (self.logger)(
+                self.environment,
+                to_c(status),
+                category.as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+fn to_c(status: Status) -> Fmi3Status {
+    match status {
+        Status::Ok => 0,
+        Status::Warning => 1,
+        Status::Discard => 2,
+        Status::Error => 3,
+        Status::Fatal => 4,
+    }
+}
+
+use Mode::{
+    Error as Err_, InitializationMode as Init, Instantiated as Inst, StepFailed as Fail,
+    StepMode as Step, Terminated as Term,
+};
+
+// `StepFailed` never arises through this API (discarded steps roll back); it
+// could only come from an FMI 2.0 state deserialized here, and is then
+// treated like Terminated: readable, resettable, not steppable.
+
+/// Reset, SetDebugLogging and the FMU-state functions.
+const ANY: ModeSet = ModeSet::ANY;
+/// fmi3Get*: start values in Instantiated, debugging values after an error.
+const GETTERS: ModeSet = ModeSet::of(&[Inst, Init, Step, Fail, Term, Err_]);
+/// fmi3Set*: the instance enforces the per-variable rules.
+const SETTERS: ModeSet = ModeSet::of(&[Inst, Init, Step]);
+const OUTPUT_DERIVATIVES: ModeSet = ModeSet::of(&[Step, Fail, Term, Err_]);
+const STEP: ModeSet = ModeSet::of(&[Step]);
+
+/// Runs `body` on the instance behind `c` if `allowed` contains its mode.
+///
+/// # Safety
+/// `c` must be null or a pointer returned by `fmi3InstantiateCoSimulation`
+/// (see [`ffi::component`]).
+unsafe fn call(
+    c: Fmi3Instance,
+    function: &'static str,
+    allowed: ModeSet,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> Fmi3Status {
+    // SAFETY: forwarded contract.
+    to_c(unsafe { with_component(c, Api::Fmi3, function, allowed, body) })
+}
+
+fn bad_pointer(instance: &mut Instance, what: &str) -> Status {
+    instance.fail(&format!("{what} is a null or misaligned pointer"))
+}
+
+/// Whether `pointer` can be written as one `T` (non-null and aligned).
+fn writable<T>(pointer: *mut T) -> bool {
+    !pointer.is_null() && (pointer as usize) % std::mem::align_of::<T>() == 0
+}
+
+/// All variables are scalars, so `nValues` must equal `nValueReferences`.
+fn check_counts(
+    instance: &mut Instance,
+    n_value_references: usize,
+    n_values: usize,
+) -> Result<(), Status> {
+    if n_values == n_value_references {
+        Ok(())
+    } else {
+        Err(instance.fail(&format!(
+            "nValues = {n_values} but nValueReferences = {n_value_references}: all variables of this FMU are scalars, so they must be equal"
+        )))
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    ffi::guard(c"3.0".as_ptr(), || c"3.0".as_ptr())
+}
+
+/// Logs a failure during instantiation through the importer's callback, if
+/// logging is on (FMI 3.0: with `loggingOn = false` the callback must not be called).
+fn report_instantiation_error(
+    logger: Option<Fmi3LogMessageCallback>,
+    environment: Fmi3InstanceEnvironment,
+    logging_on: bool,
+    function: &str,
+    message: &str,
+) {
+    if let (Some(logger), true) = (logger, logging_on) {
+        Fmi3Sink {
+            logger,
+            environment,
+        }
+        .log(
+            Status::Error,
+            crate::logging::LogCategory::StatusError.name(),
+            &format!("{function}: {message}"),
+        );
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instance_name: Fmi3String,
+    instantiation_token: Fmi3String,
+    _resource_path: Fmi3String,
+    _visible: Fmi3Boolean,
+    logging_on: Fmi3Boolean,
+    event_mode_used: Fmi3Boolean,
+    _early_return_allowed: Fmi3Boolean,
+    _required_intermediate_variables: *const Fmi3ValueReference,
+    n_required_intermediate_variables: usize,
+    instance_environment: Fmi3InstanceEnvironment,
+    log_message: Option<Fmi3LogMessageCallback>,
+    _intermediate_update: Option<Fmi3IntermediateUpdateCallback>,
+) -> Fmi3Instance {
+    ffi::guard(std::ptr::null_mut(), || {
+        let report = |message: &str| {
+            report_instantiation_error(
+                log_message,
+                instance_environment,
+                logging_on,
+                "fmi3InstantiateCoSimulation",
+                message,
+            )
+        };
+        // SAFETY: a NUL-terminated string or null, per the standard.
+        let Some(name) = (unsafe { string(instance_name) }).map(|s| s.into_owned()) else {
+            report("instanceName is null");
+            return std::ptr::null_mut();
+        };
+        // SAFETY: a NUL-terminated string or null, per the standard.
+        let token = unsafe { string(instantiation_token) };
+        let expected = crate::variables::instantiation_token();
+        if token.as_deref() != Some(expected) {
+            report(&format!(
+                "instantiationToken {} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds",
+                token.as_deref().unwrap_or("(null)")
+            ));
+            return std::ptr::null_mut();
+        }
+        if event_mode_used {
+            report(&format!(
+                "eventModeUsed = true, but {MODEL_IDENTIFIER} has no Event Mode (hasEventMode = false); instantiate with eventModeUsed = false"
+            ));
+            return std::ptr::null_mut();
+        }
+        // `requiredIntermediateVariables` is not read: with n = 0 it may be dangling.
+        if n_required_intermediate_variables > 0 {
+            report(&format!(
+                "{n_required_intermediate_variables} requiredIntermediateVariables requested, but this FMU has no variables with intermediateUpdate = true"
+            ));
+            return std::ptr::null_mut();
+        }
+        let sink = log_message.map(|logger| {
+            Box::new(Fmi3Sink {
+                logger,
+                environment: instance_environment,
+            }) as Box<dyn LogSink>
+        });
+        // always_log_problems = false: with loggingOn = false FMI 3.0 forbids calling logMessage.
+        let instance = Instance::new(&name, sink, logging_on, false);
+        Component::into_handle(Api::Fmi3, instance)
+    })
+}
+
+/// Model Exchange is not supported: logs (if logging is on) and returns NULL.
+///
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    _instance_name: Fmi3String,
+    _instantiation_token: Fmi3String,
+    _resource_path: Fmi3String,
+    _visible: Fmi3Boolean,
+    logging_on: Fmi3Boolean,
+    instance_environment: Fmi3InstanceEnvironment,
+    log_message: Option<Fmi3LogMessageCallback>,
+) -> Fmi3Instance {
+    ffi::guard(std::ptr::null_mut(), || {
+        report_instantiation_error(
+            log_message,
+            instance_environment,
+            logging_on,
+            "fmi3InstantiateModelExchange",
+            &format!("{MODEL_IDENTIFIER} supports Co-Simulation only (no <ModelExchange> element)"),
+        );
+        std::ptr::null_mut()
+    })
+}
+
+/// Scheduled Execution is not supported: logs (if logging is on) and returns NULL.
+///
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    _instance_name: Fmi3String,
+    _instantiation_token: Fmi3String,
+    _resource_path: Fmi3String,
+    _visible: Fmi3Boolean,
+    logging_on: Fmi3Boolean,
+    instance_environment: Fmi3InstanceEnvironment,
+    log_message: Option<Fmi3LogMessageCallback>,
+    _clock_update: Option<Fmi3ClockUpdateCallback>,
+    _lock_preemption: Option<Fmi3PreemptionCallback>,
+    _unlock_preemption: Option<Fmi3PreemptionCallback>,
+) -> Fmi3Instance {
+    ffi::guard(std::ptr::null_mut(), || {
+        report_instantiation_error(
+            log_message,
+            instance_environment,
+            logging_on,
+            "fmi3InstantiateScheduledExecution",
+            &format!(
+                "{MODEL_IDENTIFIER} supports Co-Simulation only (no <ScheduledExecution> element)"
+            ),
+        );
+        std::ptr::null_mut()
+    })
+}
+
+/// # Safety
+/// `instance` null or from `fmi3InstantiateCoSimulation`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeInstance(instance: Fmi3Instance) {
+    // SAFETY: forwarded contract; a foreign or null pointer is ignored.
+    ffi::guard((), || unsafe { ffi::free_component(instance, Api::Fmi3) });
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    c: Fmi3Instance,
+    logging_on: Fmi3Boolean,
+    n_categories: usize,
+    categories: *const Fmi3String,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        // SAFETY: `n_categories` pointers per the standard (NULL allowed when 0); null is checked.
+        let Some(pointers) = (unsafe { slice(categories, n_categories) }) else {
+            return bad_pointer(instance, "categories");
+        };
+        let mut names = Vec::with_capacity(pointers.len());
+        for &pointer in pointers {
+            // SAFETY: NUL-terminated strings per the standard; null is checked.
+            match unsafe { string(pointer) } {
+                Some(name) => names.push(name.into_owned()),
+                None => return bad_pointer(instance, "a category name"),
+            }
+        }
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        instance.set_debug_logging(logging_on, &names)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3SetDebugLogging", ANY, body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi3InstantiateCoSimulation`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    c: Fmi3Instance,
+    tolerance_defined: Fmi3Boolean,
+    tolerance: Fmi3Float64,
+    start_time: Fmi3Float64,
+    stop_time_defined: Fmi3Boolean,
+    stop_time: Fmi3Float64,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        let status = instance.setup_experiment(
+            tolerance_defined.then_some(tolerance),
+            start_time,
+            stop_time_defined.then_some(stop_time),
+        );
+        if status != Status::Ok {
+            return status;
+        }
+        instance.enter_initialization_mode()
+    };
+    // SAFETY: `c` is checked by `call`.
+    unsafe { call(c, "fmi3EnterInitializationMode", ModeSet::of(&[Inst]), body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi3InstantiateCoSimulation`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(
+            c,
+            "fmi3ExitInitializationMode",
+            ModeSet::of(&[Init]),
+            |component| component.instance.exit_initialization_mode(),
+        )
+    }
+}
+
+/// Only meaningful with Event Mode, which this FMU does not have.
+///
+/// # Safety
+/// `c` null or from `fmi3InstantiateCoSimulation`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterStepMode(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi3EnterStepMode", ANY, |component| {
+            component.instance.fail(
+                "only used with Event Mode, which this FMU does not have (hasEventMode = false): \
+                 fmi3ExitInitializationMode already enters Step Mode",
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `c` null or from `fmi3InstantiateCoSimulation`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Terminate(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: checked by `call`.
+    unsafe {
+        call(c, "fmi3Terminate", STEP, |component| {
+            component.instance.terminate()
+        })
+    }
+}
+
+/// # Safety
+/// `c` null or from `fmi3InstantiateCoSimulation`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Reset(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: checked by `call`.
+    unsafe { call(c, "fmi3Reset", ANY, |component| component.instance.reset()) }
+}
+
+/// Shared body of the typed getters.
+///
+/// # Safety
+/// `vr` points to `nvr` and `value` to `n_values` elements, or they are null (checked).
+#[allow(clippy::too_many_arguments)]
+unsafe fn get_values<T: Copy>(
+    c: Fmi3Instance,
+    function: &'static str,
+    access: Access,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    value: *mut T,
+    n_values: usize,
+    convert: impl Fn(f64) -> T,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        if let Err(status) = check_counts(instance, nvr, n_values) {
+            return status;
+        }
+        // SAFETY: `nvr` and `n_values` elements per the standard; null/misalignment checked.
+        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
+            slice_mut(value, n_values)
+        }) else {
+            return bad_pointer(instance, "valueReferences or values");
+        };
+        instance.get(vrs, access, out, convert)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, function, GETTERS, body) }
+}
+
+/// Shared body of the typed setters.
+///
+/// # Safety
+/// `vr` points to `nvr` and `value` to `n_values` elements, or they are null (checked).
+#[allow(clippy::too_many_arguments)]
+unsafe fn set_values<T: Copy>(
+    c: Fmi3Instance,
+    function: &'static str,
+    access: Access,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    value: *const T,
+    n_values: usize,
+    convert: impl Fn(T) -> f64,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        if let Err(status) = check_counts(instance, nvr, n_values) {
+            return status;
+        }
+        // SAFETY: `nvr` and `n_values` elements per the standard; null/misalignment checked.
+        let (Some(vrs), Some(values)) =
+            (unsafe { slice(vr, nvr) }, unsafe { slice(value, n_values) })
+        else {
+            return bad_pointer(instance, "valueReferences or values");
+        };
+        let values: Vec<f64> = values.iter().map(|&v| convert(v)).collect();
+        instance.set(vrs, access, &values)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, function, SETTERS, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat64(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *mut Fmi3Float64,
+    n_values: usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        get_values(
+            c,
+            "fmi3GetFloat64",
+            Access::Real,
+            value_references,
+            n_value_references,
+            values,
+            n_values,
+            |v| v,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat64(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *const Fmi3Float64,
+    n_values: usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        set_values(
+            c,
+            "fmi3SetFloat64",
+            Access::Real,
+            value_references,
+            n_value_references,
+            values,
+            n_values,
+            |v| v,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt32(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *mut Fmi3Int32,
+    n_values: usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        get_values(
+            c,
+            "fmi3GetInt32",
+            Access::Int32,
+            value_references,
+            n_value_references,
+            values,
+            n_values,
+            |v| v as Fmi3Int32,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt32(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *const Fmi3Int32,
+    n_values: usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        set_values(
+            c,
+            "fmi3SetInt32",
+            Access::Int32,
+            value_references,
+            n_value_references,
+            values,
+            n_values,
+            f64::from,
+        )
+    }
+}
+
+/// Enumerations are read with fmi3GetInt64 in FMI 3.0.
+///
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt64(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *mut Fmi3Int64,
+    n_values: usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        get_values(
+            c,
+            "fmi3GetInt64",
+            Access::Int64,
+            value_references,
+            n_value_references,
+            values,
+            n_values,
+            |v| v as Fmi3Int64,
+        )
+    }
+}
+
+/// Enumerations are written with fmi3SetInt64 in FMI 3.0.
+///
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt64(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *const Fmi3Int64,
+    n_values: usize,
+) -> Fmi3Status {
+    // Enumeration values are small, so the conversion is exact; an i64 beyond
+    // 2^53 rounds and is then refused by the instance as no item's value.
+    // SAFETY: forwarded.
+    unsafe {
+        set_values(
+            c,
+            "fmi3SetInt64",
+            Access::Int64,
+            value_references,
+            n_value_references,
+            values,
+            n_values,
+            |v| v as f64,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *mut Fmi3Boolean,
+    n_values: usize,
+) -> Fmi3Status {
+    // Written as bytes 0/1 (the representation of C `bool`), so that no
+    // `&mut [bool]` is ever formed over the caller's possibly uninitialized array.
+    // SAFETY: forwarded; `bool` and `u8` have the same size and alignment.
+    unsafe {
+        get_values(
+            c,
+            "fmi3GetBoolean",
+            Access::Boolean,
+            value_references,
+            n_value_references,
+            values.cast::<u8>(),
+            n_values,
+            |v| u8::from(v != 0.0),
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    values: *const Fmi3Boolean,
+    n_values: usize,
+) -> Fmi3Status {
+    // Read as bytes, any non-zero byte is true: a byte other than 0/1 from C is then no undefined behaviour.
+    // SAFETY: forwarded; `bool` and `u8` have the same size and alignment.
+    unsafe {
+        set_values(
+            c,
+            "fmi3SetBoolean",
+            Access::Boolean,
+            value_references,
+            n_value_references,
+            values.cast::<u8>(),
+            n_values,
+            |v| if v != 0 { 1.0 } else { 0.0 },
+        )
+    }
+}
+
+/// There are no variables of `type_name`: any value reference is an error,
+/// an empty call is fine.
+///
+/// # Safety
+/// `vr` points to `nvr` elements or is null (checked).
+unsafe fn no_variables_of_type(
+    instance: &mut Instance,
+    type_name: &str,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+) -> Status {
+    // SAFETY: `nvr` elements per the standard; null checked.
+    match unsafe { slice(vr, nvr) } {
+        Some([]) => Status::Ok,
+        Some(vrs) => instance.fail(&format!(
+            "value reference {} is not a {type_name} variable (this FMU has none)",
+            vrs[0]
+        )),
+        None => bad_pointer(instance, "valueReferences"),
+    }
+}
+
+/// Getters and setters for value types this FMU has no variables of.
+macro_rules! unused_type_accessors {
+    ($($name:ident, $type_name:literal, $modes:expr, ($($arg:ident: $ty:ty),*);)*) => {$(
+        #[doc = concat!("There are no ", $type_name, " variables: Ok for an empty call, else Error.")]
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi3Instance,
+            value_references: *const Fmi3ValueReference,
+            n_value_references: usize,
+            $(_: $ty),*
+        ) -> Fmi3Status {
+            let body = |component: &mut Component| {
+                // SAFETY: `n_value_references` elements per the standard; null checked.
+                unsafe {
+                    no_variables_of_type(
+                        &mut component.instance,
+                        $type_name,
+                        value_references,
+                        n_value_references,
+                    )
+                }
+            };
+            // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+            unsafe { call(c, stringify!($name), $modes, body) }
+        }
+    )*};
+}
+
+unused_type_accessors! {
+    fmi3GetFloat32, "Float32", GETTERS, (values: *mut f32, n_values: usize);
+    fmi3GetInt8, "Int8", GETTERS, (values: *mut i8, n_values: usize);
+    fmi3GetUInt8, "UInt8", GETTERS, (values: *mut u8, n_values: usize);
+    fmi3GetInt16, "Int16", GETTERS, (values: *mut i16, n_values: usize);
+    fmi3GetUInt16, "UInt16", GETTERS, (values: *mut u16, n_values: usize);
+    fmi3GetUInt32, "UInt32", GETTERS, (values: *mut u32, n_values: usize);
+    fmi3GetUInt64, "UInt64", GETTERS, (values: *mut u64, n_values: usize);
+    fmi3GetString, "String", GETTERS, (values: *mut Fmi3String, n_values: usize);
+    fmi3GetBinary, "Binary", GETTERS, (value_sizes: *mut usize, values: *mut Fmi3Binary, n_values: usize);
+    fmi3GetClock, "Clock", GETTERS, (values: *mut Fmi3Clock);
+    fmi3SetFloat32, "Float32", SETTERS, (values: *const f32, n_values: usize);
+    fmi3SetInt8, "Int8", SETTERS, (values: *const i8, n_values: usize);
+    fmi3SetUInt8, "UInt8", SETTERS, (values: *const u8, n_values: usize);
+    fmi3SetInt16, "Int16", SETTERS, (values: *const i16, n_values: usize);
+    fmi3SetUInt16, "UInt16", SETTERS, (values: *const u16, n_values: usize);
+    fmi3SetUInt32, "UInt32", SETTERS, (values: *const u32, n_values: usize);
+    fmi3SetUInt64, "UInt64", SETTERS, (values: *const u64, n_values: usize);
+    fmi3SetString, "String", SETTERS, (values: *const Fmi3String, n_values: usize);
+    fmi3SetBinary, "Binary", SETTERS, (value_sizes: *const usize, values: *const Fmi3Binary, n_values: usize);
+    fmi3SetClock, "Clock", SETTERS, (values: *const Fmi3Clock);
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    c: Fmi3Instance,
+    value_references: *const Fmi3ValueReference,
+    n_value_references: usize,
+    orders: *const Fmi3Int32,
+    values: *mut Fmi3Float64,
+    n_values: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        if let Err(status) = check_counts(instance, n_value_references, n_values) {
+            return status;
+        }
+        // SAFETY: `n_value_references` elements each per the standard; null checked.
+        let (Some(vrs), Some(orders), Some(out)) = (
+            unsafe { slice(value_references, n_value_references) },
+            unsafe { slice(orders, n_value_references) },
+            unsafe { slice_mut(values, n_values) },
+        ) else {
+            return bad_pointer(instance, "valueReferences, orders or values");
+        };
+        instance.get_output_derivatives(vrs, orders, out)
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3GetOutputDerivatives", OUTPUT_DERIVATIVES, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn fmi3DoStep(
+    c: Fmi3Instance,
+    current_communication_point: Fmi3Float64,
+    communication_step_size: Fmi3Float64,
+    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+    event_handling_needed: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+    early_return: *mut Fmi3Boolean,
+    last_successful_time: *mut Fmi3Float64,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        if !(writable(event_handling_needed)
+            && writable(terminate_simulation)
+            && writable(early_return)
+            && writable(last_successful_time))
+        {
+            return bad_pointer(
+                &mut component.instance,
+                "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime",
+            );
+        }
+        let result = component.instance.do_step(
+            current_communication_point,
+            communication_step_size,
+            DiscardPolicy::RollBack,
+        );
+        // No Event Mode, no early return. On Discard the step was rolled back
+        // to the communication point, so the master may simply retry; the
+        // last successful time is then the good part of the step (informative).
+        // SAFETY: all four checked non-null and aligned above; written with
+        // `write`, so the caller's possibly uninitialized values are never read.
+        unsafe {
+            event_handling_needed.write(false);
+            terminate_simulation.write(false);
+            early_return.write(false);
+            last_successful_time.write(result.last_successful_time);
+        }
+        result.status
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3DoStep", STEP, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFMUState(c: Fmi3Instance, state: *mut Fmi3FmuState) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        if !writable(state) {
+            return bad_pointer(&mut component.instance, "FMUState");
+        }
+        // SAFETY: non-null and aligned, per the standard a readable and writable fmi3FMUState.
+        let existing = unsafe { *state };
+        if existing.is_null() {
+            let saved = component.instance.save_state();
+            // SAFETY: as above.
+            unsafe { *state = component.add_state(saved) };
+            return Status::Ok;
+        }
+        let snapshot = component.instance.save_state();
+        match component.state_mut(existing) {
+            Some(target) => {
+                *target = *snapshot;
+                Status::Ok
+            }
+            None => component
+                .instance
+                .fail("*FMUState is neither NULL nor a state of this instance"),
+        }
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3GetFMUState", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFMUState(c: Fmi3Instance, state: Fmi3FmuState) -> Fmi3Status {
+    let body = |component: &mut Component| match component.state_mut(state).map(|s| s.clone()) {
+        Some(saved) => {
+            component.instance.restore_state(&saved);
+            Status::Ok
+        }
+        None => component
+            .instance
+            .fail("FMUState is not a state of this instance"),
+    };
+    // SAFETY: `c` is checked by `call`; the state pointer is only used if this component handed it out.
+    unsafe { call(c, "fmi3SetFMUState", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeFMUState(c: Fmi3Instance, state: *mut Fmi3FmuState) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        if state.is_null() {
+            return Status::Ok;
+        }
+        if !writable(state) {
+            return bad_pointer(&mut component.instance, "FMUState");
+        }
+        // SAFETY: non-null and aligned, per the standard a readable and writable fmi3FMUState.
+        let handle = unsafe { *state };
+        if handle.is_null() {
+            return Status::Ok;
+        }
+        if component.free_state(handle) {
+            // SAFETY: as above.
+            unsafe { *state = std::ptr::null_mut() };
+            Status::Ok
+        } else {
+            component
+                .instance
+                .fail("*FMUState is not a state of this instance")
+        }
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3FreeFMUState", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    c: Fmi3Instance,
+    state: Fmi3FmuState,
+    size: *mut usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        if !writable(size) {
+            return bad_pointer(&mut component.instance, "size");
+        }
+        let Some(saved) = component.state_mut(state) else {
+            return component
+                .instance
+                .fail("FMUState is not a state of this instance");
+        };
+        match Instance::serialize_state(saved) {
+            Ok(bytes) => {
+                // SAFETY: non-null and aligned, per the standard a writable size_t.
+                unsafe { *size = bytes.len() };
+                Status::Ok
+            }
+            Err(message) => component.instance.fail(&message),
+        }
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3SerializedFMUStateSize", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    c: Fmi3Instance,
+    state: Fmi3FmuState,
+    serialized_state: *mut Fmi3Byte,
+    size: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let Some(saved) = component.state_mut(state) else {
+            return component
+                .instance
+                .fail("FMUState is not a state of this instance");
+        };
+        let bytes = match Instance::serialize_state(saved) {
+            Ok(bytes) => bytes,
+            Err(message) => return component.instance.fail(&message),
+        };
+        if size < bytes.len() {
+            return component.instance.fail(&format!(
+                "buffer of {size} bytes is too small: the state needs {} (ask fmi3SerializedFMUStateSize)",
+                bytes.len()
+            ));
+        }
+        // SAFETY: `size` writable bytes per the standard; null checked.
+        let Some(target) = (unsafe { slice_mut(serialized_state, bytes.len()) }) else {
+            return bad_pointer(&mut component.instance, "serializedState");
+        };
+        target.copy_from_slice(&bytes);
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3SerializeFMUState", ANY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    c: Fmi3Instance,
+    serialized_state: *const Fmi3Byte,
+    size: usize,
+    state: *mut Fmi3FmuState,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `size` readable bytes per the standard; null checked.
+        let (Some(bytes), true) = (unsafe { slice(serialized_state, size) }, writable(state))
+        else {
+            return bad_pointer(&mut component.instance, "serializedState or FMUState");
+        };
+        let saved = match Instance::deserialize_state(bytes) {
+            Ok(saved) => saved,
+            Err(message) => return component.instance.fail(&message),
+        };
+        // SAFETY: non-null and aligned, per the standard a readable and writable fmi3FMUState.
+        let existing = unsafe { *state };
+        if !existing.is_null() {
+            if let Some(target) = component.state_mut(existing) {
+                *target = *saved;
+                return Status::Ok;
+            }
+        }
+        // SAFETY: as above.
+        unsafe { *state = component.add_state(saved) };
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
+    unsafe { call(c, "fmi3DeserializeFMUState", ANY, body) }
+}
+
+const NO_EVENT_MODE: &str =
+    "not available: this FMU has no Event Mode (hasEventMode = false, eventModeUsed must be false)";
+const NO_CLOCKS: &str = "not available: this FMU has no Clocks";
+const CO_SIMULATION_ONLY: &str = "Model Exchange is not supported by this FMU (Co-Simulation only)";
+
+/// Functions for capabilities or interface types this FMU does not have:
+/// exported because FMI 3.0 §2.5 asks every FMU to export all of them; each
+/// logs its reason and returns fmi3Error.
+macro_rules! unsupported {
+    ($($name:ident($($arg:ident: $ty:ty),*) => $reason:expr;)*) => {$(
+        /// Not supported by this FMU: logs the reason and returns fmi3Error.
+        ///
+        /// # Safety
+        /// `c` null or from `fmi3InstantiateCoSimulation`.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: Fmi3Instance, $(_: $ty),*) -> Fmi3Status {
+            let body = |component: &mut Component| component.instance.fail($reason);
+            // SAFETY: `c` is checked by `call`; no other argument is used.
+            unsafe { call(c, stringify!($name), ANY, body) }
+        }
+    )*};
+}
+
+unsupported! {
+    fmi3EnterConfigurationMode() =>
+        "not available: this FMU has no structural parameters";
+    fmi3ExitConfigurationMode() =>
+        "not available: this FMU has no structural parameters";
+    fmi3GetNumberOfVariableDependencies(value_reference: Fmi3ValueReference, n_dependencies: *mut usize) =>
+        "not available: providesPerElementDependencies = false (the dependencies are in <ModelStructure>)";
+    fmi3GetVariableDependencies(
+        dependent: Fmi3ValueReference,
+        element_indices_of_dependent: *mut usize,
+        independents: *mut Fmi3ValueReference,
+        element_indices_of_independents: *mut usize,
+        dependency_kinds: *mut Fmi3Enum,
+        n_dependencies: usize
+    ) =>
+        "not available: providesPerElementDependencies = false (the dependencies are in <ModelStructure>)";
+    fmi3GetDirectionalDerivative(
+        unknowns: *const Fmi3ValueReference,
+        n_unknowns: usize,
+        knowns: *const Fmi3ValueReference,
+        n_knowns: usize,
+        seed: *const Fmi3Float64,
+        n_seed: usize,
+        sensitivity: *mut Fmi3Float64,
+        n_sensitivity: usize
+    ) =>
+        "directional derivatives are not provided (providesDirectionalDerivatives = false)";
+    fmi3GetAdjointDerivative(
+        unknowns: *const Fmi3ValueReference,
+        n_unknowns: usize,
+        knowns: *const Fmi3ValueReference,
+        n_knowns: usize,
+        seed: *const Fmi3Float64,
+        n_seed: usize,
+        sensitivity: *mut Fmi3Float64,
+        n_sensitivity: usize
+    ) =>
+        "adjoint derivatives are not provided (providesAdjointDerivatives = false)";
+    fmi3GetIntervalDecimal(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        intervals: *mut Fmi3Float64,
+        qualifiers: *mut Fmi3Enum
+    ) => NO_CLOCKS;
+    fmi3GetIntervalFraction(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        counters: *mut u64,
+        resolutions: *mut u64,
+        qualifiers: *mut Fmi3Enum
+    ) => NO_CLOCKS;
+    fmi3GetShiftDecimal(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        shifts: *mut Fmi3Float64
+    ) => NO_CLOCKS;
+    fmi3GetShiftFraction(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        counters: *mut u64,
+        resolutions: *mut u64
+    ) => NO_CLOCKS;
+    fmi3SetIntervalDecimal(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        intervals: *const Fmi3Float64
+    ) => NO_CLOCKS;
+    fmi3SetIntervalFraction(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        counters: *const u64,
+        resolutions: *const u64
+    ) => NO_CLOCKS;
+    fmi3SetShiftDecimal(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        shifts: *const Fmi3Float64
+    ) => NO_CLOCKS;
+    fmi3SetShiftFraction(
+        value_references: *const Fmi3ValueReference,
+        n_value_references: usize,
+        counters: *const u64,
+        resolutions: *const u64
+    ) => NO_CLOCKS;
+    fmi3EvaluateDiscreteStates() => NO_EVENT_MODE;
+    fmi3UpdateDiscreteStates(
+        discrete_states_need_update: *mut Fmi3Boolean,
+        terminate_simulation: *mut Fmi3Boolean,
+        nominals_of_continuous_states_changed: *mut Fmi3Boolean,
+        values_of_continuous_states_changed: *mut Fmi3Boolean,
+        next_event_time_defined: *mut Fmi3Boolean,
+        next_event_time: *mut Fmi3Float64
+    ) => NO_EVENT_MODE;
+    fmi3EnterEventMode() => NO_EVENT_MODE;
+    fmi3EnterContinuousTimeMode() => CO_SIMULATION_ONLY;
+    fmi3CompletedIntegratorStep(
+        no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+        enter_event_mode: *mut Fmi3Boolean,
+        terminate_simulation: *mut Fmi3Boolean
+    ) => CO_SIMULATION_ONLY;
+    fmi3SetTime(time: Fmi3Float64) => CO_SIMULATION_ONLY;
+    fmi3SetContinuousStates(continuous_states: *const Fmi3Float64, n_continuous_states: usize) =>
+        CO_SIMULATION_ONLY;
+    fmi3GetContinuousStateDerivatives(derivatives: *mut Fmi3Float64, n_continuous_states: usize) =>
+        CO_SIMULATION_ONLY;
+    fmi3GetEventIndicators(event_indicators: *mut Fmi3Float64, n_event_indicators: usize) =>
+        CO_SIMULATION_ONLY;
+    fmi3GetContinuousStates(continuous_states: *mut Fmi3Float64, n_continuous_states: usize) =>
+        CO_SIMULATION_ONLY;
+    fmi3GetNominalsOfContinuousStates(nominals: *mut Fmi3Float64, n_continuous_states: usize) =>
+        CO_SIMULATION_ONLY;
+    fmi3GetNumberOfEventIndicators(n_event_indicators: *mut usize) => CO_SIMULATION_ONLY;
+    fmi3GetNumberOfContinuousStates(n_continuous_states: *mut usize) => CO_SIMULATION_ONLY;
+    fmi3ActivateModelPartition(clock_reference: Fmi3ValueReference, activation_time: Fmi3Float64) =>
+        "Scheduled Execution is not supported by this FMU (Co-Simulation only)";
+}
