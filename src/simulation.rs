@@ -261,25 +261,19 @@ impl Simulation {
     /// the base does the work of that jump: the change of elastic energy is
     /// added to the base work, so the energy balance stays closed.
     pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
-        let energy_before = if self.history.is_empty() {
-            None
-        } else {
-            let base = self.base_motion(self.time);
-            let q = self
-                .isolator
-                .relative_pose(&self.platform().pose, &base.pose);
-            self.isolator.elastic(q).ok().map(|e| (base.pose, e.energy))
-        };
+        let had_history = !self.history.is_empty();
+        let pose_before = self.base_motion(self.time).pose;
         self.record_and_reconstruct(inputs, derivatives);
-        if let Some((pose_before, energy_before)) = energy_before {
-            let base = self.base_motion(self.time);
-            if base.pose != pose_before {
-                let q = self
-                    .isolator
-                    .relative_pose(&self.platform().pose, &base.pose);
-                if let Ok(elastic) = self.isolator.elastic(q) {
-                    self.state[state_index::BASE_WORK] += elastic.energy - energy_before;
-                }
+        let pose_after = self.base_motion(self.time).pose;
+        if had_history && pose_after != pose_before {
+            let platform = self.platform().pose;
+            let energy = |base_pose: &[f64; 3]| {
+                let q = self.isolator.relative_pose(&platform, base_pose);
+                self.isolator.elastic(q).map(|e| e.energy)
+            };
+            // A pose out of range is left to the next step, which reports it.
+            if let (Ok(before), Ok(after)) = (energy(&pose_before), energy(&pose_after)) {
+                self.state[state_index::BASE_WORK] += after - before;
             }
         }
     }
