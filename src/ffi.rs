@@ -223,3 +223,161 @@ pub unsafe fn string<'a>(pointer: *const c_char) -> Option<std::borrow::Cow<'a, 
 pub fn c_string(text: &str) -> std::ffi::CString {
     std::ffi::CString::new(text.replace('\0', "\u{2400}")).unwrap_or_default()
 }
+
+/// Whether `pointer` can be written as one `T` (non-null and aligned).
+pub fn writable<T>(pointer: *mut T) -> bool {
+    !pointer.is_null() && (pointer as usize) % std::mem::align_of::<T>() == 0
+}
+
+/// Logs and returns Error for a pointer argument that cannot be used.
+pub fn bad_pointer(instance: &mut Instance, what: &str) -> Status {
+    instance.fail(&format!("{what} is a null or misaligned pointer"))
+}
+
+/// The FMU-state functions, the same in FMI 2.0 and 3.0 but for their names.
+/// `state` arguments are the importer's `fmiXFMUstate*`, `handle` its `fmiXFMUstate`.
+impl Component {
+    fn unknown_state(&mut self) -> Status {
+        self.instance
+            .fail("the FMU state is neither null nor a state this instance handed out")
+    }
+
+    /// Get FMU state: a new state if `*state` is null, else overwrites that state.
+    ///
+    /// # Safety
+    /// `state` null or pointing to a readable and writable state handle.
+    pub unsafe fn get_fmu_state(&mut self, state: *mut *mut c_void) -> Status {
+        if !writable(state) {
+            return bad_pointer(&mut self.instance, "FMUstate");
+        }
+        // SAFETY: non-null and aligned; the standard makes it a readable handle.
+        let existing = unsafe { *state };
+        if existing.is_null() {
+            let saved = self.instance.save_state();
+            let handle = self.add_state(saved);
+            // SAFETY: as above, writable.
+            unsafe { *state = handle };
+            return Status::Ok;
+        }
+        let snapshot = self.instance.save_state();
+        match self.state_mut(existing) {
+            Some(target) => {
+                *target = *snapshot;
+                Status::Ok
+            }
+            None => self.unknown_state(),
+        }
+    }
+
+    /// Set FMU state.
+    pub fn set_fmu_state(&mut self, handle: *mut c_void) -> Status {
+        match self.state_mut(handle).map(|saved| saved.clone()) {
+            Some(saved) => {
+                self.instance.restore_state(&saved);
+                Status::Ok
+            }
+            None => self.unknown_state(),
+        }
+    }
+
+    /// Free FMU state; null pointers are ignored, `*state` becomes null.
+    ///
+    /// # Safety
+    /// `state` null or pointing to a readable and writable state handle.
+    pub unsafe fn free_fmu_state(&mut self, state: *mut *mut c_void) -> Status {
+        if state.is_null() {
+            return Status::Ok;
+        }
+        if !writable(state) {
+            return bad_pointer(&mut self.instance, "FMUstate");
+        }
+        // SAFETY: non-null and aligned; the standard makes it a readable handle.
+        let handle = unsafe { *state };
+        if handle.is_null() {
+            return Status::Ok;
+        }
+        if self.free_state(handle) {
+            // SAFETY: as above, writable.
+            unsafe { *state = std::ptr::null_mut() };
+            Status::Ok
+        } else {
+            self.unknown_state()
+        }
+    }
+
+    fn serialized(&mut self, handle: *mut c_void) -> Result<Vec<u8>, Status> {
+        let Some(saved) = self.state_mut(handle) else {
+            return Err(self.unknown_state());
+        };
+        Instance::serialize_state(saved).map_err(|message| self.instance.fail(&message))
+    }
+
+    /// Serialized FMU state size.
+    ///
+    /// # Safety
+    /// `size` null or pointing to a writable `size_t`.
+    pub unsafe fn serialized_fmu_state_size(&mut self, handle: *mut c_void, size: *mut usize) -> Status {
+        if !writable(size) {
+            return bad_pointer(&mut self.instance, "size");
+        }
+        match self.serialized(handle) {
+            Ok(bytes) => {
+                // SAFETY: non-null and aligned, writable per the standard.
+                unsafe { *size = bytes.len() };
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    }
+
+    /// Serialize FMU state into a buffer of `size` bytes; `size_function`
+    /// names the function that tells the size, for the message.
+    ///
+    /// # Safety
+    /// `buffer` null or pointing to `size` writable bytes.
+    pub unsafe fn serialize_fmu_state(&mut self, handle: *mut c_void, buffer: *mut u8, size: usize, size_function: &str) -> Status {
+        let bytes = match self.serialized(handle) {
+            Ok(bytes) => bytes,
+            Err(status) => return status,
+        };
+        if size < bytes.len() {
+            return self.instance.fail(&format!(
+                "buffer of {size} bytes is too small: the state needs {} (ask {size_function})",
+                bytes.len()
+            ));
+        }
+        // SAFETY: `size >= bytes.len()` writable bytes per the standard; null checked.
+        let Some(target) = (unsafe { slice_mut(buffer, bytes.len()) }) else {
+            return bad_pointer(&mut self.instance, "serializedState");
+        };
+        target.copy_from_slice(&bytes);
+        Status::Ok
+    }
+
+    /// Deserialize FMU state: into `*state` if it is a state of this
+    /// instance, else into a new one.
+    ///
+    /// # Safety
+    /// `buffer` null or pointing to `size` readable bytes; `state` null or
+    /// pointing to a readable and writable state handle.
+    pub unsafe fn deserialize_fmu_state(&mut self, buffer: *const u8, size: usize, state: *mut *mut c_void) -> Status {
+        // SAFETY: `size` readable bytes per the standard; null checked.
+        let (Some(bytes), true) = (unsafe { slice(buffer, size) }, writable(state)) else {
+            return bad_pointer(&mut self.instance, "serializedState or FMUstate");
+        };
+        let saved = match Instance::deserialize_state(bytes) {
+            Ok(saved) => saved,
+            Err(message) => return self.instance.fail(&message),
+        };
+        // SAFETY: non-null and aligned; the standard makes it a readable handle.
+        let existing = unsafe { *state };
+        if let Some(target) = self.state_mut(existing) {
+            *target = *saved;
+            return Status::Ok;
+        }
+        let handle = self.add_state(saved);
+        // SAFETY: as above, writable.
+        unsafe { *state = handle };
+        Status::Ok
+    }
+}

@@ -6,7 +6,7 @@
 
 #![allow(non_snake_case)]
 
-use crate::ffi::{self, slice, slice_mut, string, with_component, Api, Component};
+use crate::ffi::{self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component};
 use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
 use crate::logging::MODEL_IDENTIFIER;
 use std::ffi::{c_char, c_int, c_void, CString};
@@ -104,9 +104,6 @@ unsafe fn call(
     to_c(unsafe { with_component(c, Api::Fmi2, function, allowed, body) })
 }
 
-fn bad_pointer(instance: &mut Instance, what: &str) -> Status {
-    instance.fail(&format!("{what} is a null or misaligned pointer"))
-}
 
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
@@ -519,29 +516,8 @@ unsafe fn no_strings(instance: &mut Instance, vr: *const Fmi2ValueReference, nvr
 /// Pointers as the FMI 2.0 standard specifies.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
-    let body = |component: &mut Component| {
-        if state.is_null() {
-            return bad_pointer(&mut component.instance, "FMUstate");
-        }
-        // SAFETY: non-null, per the standard a writable fmi2FMUstate.
-        let existing = unsafe { *state };
-        if existing.is_null() {
-            let saved = component.instance.save_state();
-            // SAFETY: as above.
-            unsafe { *state = component.add_state(saved) };
-            return Status::Ok;
-        }
-        let snapshot = component.instance.save_state();
-        match component.state_mut(existing) {
-            Some(target) => {
-                *target = *snapshot;
-                Status::Ok
-            }
-            None => component
-                .instance
-                .fail("FMUstate is neither null nor a state of this instance"),
-        }
-    };
+    // SAFETY: the standard makes `state` a readable and writable handle pointer (checked for null).
+    let body = |component: &mut Component| unsafe { component.get_fmu_state(state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2GetFMUstate", ANY, body) }
 }
@@ -550,15 +526,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 /// Pointers as the FMI 2.0 standard specifies.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
-    let body = |component: &mut Component| match component.state_mut(state).map(|s| s.clone()) {
-        Some(saved) => {
-            component.instance.restore_state(&saved);
-            Status::Ok
-        }
-        None => component
-            .instance
-            .fail("FMUstate is not a state of this instance"),
-    };
+    let body = |component: &mut Component| component.set_fmu_state(state);
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2SetFMUstate", ANY, body) }
 }
@@ -570,25 +538,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: Fmi2Component,
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    let body = |component: &mut Component| {
-        if state.is_null() {
-            return Status::Ok;
-        }
-        // SAFETY: non-null, per the standard a readable and writable fmi2FMUstate.
-        let handle = unsafe { *state };
-        if handle.is_null() {
-            return Status::Ok;
-        }
-        if component.free_state(handle) {
-            // SAFETY: as above.
-            unsafe { *state = std::ptr::null_mut() };
-            Status::Ok
-        } else {
-            component
-                .instance
-                .fail("FMUstate is not a state of this instance")
-        }
-    };
+    // SAFETY: the standard makes `state` a readable and writable handle pointer (checked for null).
+    let body = |component: &mut Component| unsafe { component.free_fmu_state(state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2FreeFMUstate", ANY, body) }
 }
@@ -601,24 +552,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: Fmi2FmuState,
     size: *mut usize,
 ) -> Fmi2Status {
-    let body = |component: &mut Component| {
-        if size.is_null() {
-            return bad_pointer(&mut component.instance, "size");
-        }
-        let Some(saved) = component.state_mut(state) else {
-            return component
-                .instance
-                .fail("FMUstate is not a state of this instance");
-        };
-        match Instance::serialize_state(saved) {
-            Ok(bytes) => {
-                // SAFETY: non-null, per the standard a writable size_t.
-                unsafe { *size = bytes.len() };
-                Status::Ok
-            }
-            Err(message) => component.instance.fail(&message),
-        }
-    };
+    // SAFETY: the standard makes `size` a writable size_t (checked for null).
+    let body = |component: &mut Component| unsafe { component.serialized_fmu_state_size(state, size) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2SerializedFMUstateSize", ANY, body) }
 }
@@ -632,26 +567,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serialized: *mut u8,
     size: usize,
 ) -> Fmi2Status {
-    let body = |component: &mut Component| {
-        let Some(saved) = component.state_mut(state) else {
-            return component
-                .instance
-                .fail("FMUstate is not a state of this instance");
-        };
-        let bytes = match Instance::serialize_state(saved) {
-            Ok(bytes) => bytes,
-            Err(message) => return component.instance.fail(&message),
-        };
-        if size < bytes.len() {
-            return component.instance.fail(&format!("buffer of {size} bytes is too small: the state needs {} (ask fmi2SerializedFMUstateSize)", bytes.len()));
-        }
-        // SAFETY: `size` writable bytes per the standard; null checked.
-        let Some(target) = (unsafe { slice_mut(serialized, bytes.len()) }) else {
-            return bad_pointer(&mut component.instance, "serializedState");
-        };
-        target.copy_from_slice(&bytes);
-        Status::Ok
-    };
+    // SAFETY: the standard makes the buffer `size` writable bytes (checked for null).
+    let body = |component: &mut Component| unsafe { component.serialize_fmu_state(state, serialized, size, "fmi2SerializedFMUstateSize") };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2SerializeFMUstate", ANY, body) }
 }
@@ -665,27 +582,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    let body = |component: &mut Component| {
-        // SAFETY: `size` readable bytes per the standard; null checked.
-        let (Some(bytes), false) = (unsafe { slice(serialized, size) }, state.is_null()) else {
-            return bad_pointer(&mut component.instance, "serializedState or FMUstate");
-        };
-        let saved = match Instance::deserialize_state(bytes) {
-            Ok(saved) => saved,
-            Err(message) => return component.instance.fail(&message),
-        };
-        // SAFETY: non-null, per the standard a readable and writable fmi2FMUstate.
-        let existing = unsafe { *state };
-        if !existing.is_null() {
-            if let Some(target) = component.state_mut(existing) {
-                *target = *saved;
-                return Status::Ok;
-            }
-        }
-        // SAFETY: as above.
-        unsafe { *state = component.add_state(saved) };
-        Status::Ok
-    };
+    // SAFETY: the standard makes the buffer `size` readable bytes and `state` a handle pointer (checked).
+    let body = |component: &mut Component| unsafe { component.deserialize_fmu_state(serialized, size, state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2DeSerializeFMUstate", ANY, body) }
 }
@@ -852,7 +750,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
         if kind != FMI2_LAST_SUCCESSFUL_TIME {
             return status_not_available(&mut component.instance, kind, "fmi2GetRealStatus");
         }
-        if value.is_null() {
+        if !writable(value) {
             return bad_pointer(&mut component.instance, "value");
         }
         // SAFETY: non-null, per the standard a writable fmi2Real.
@@ -891,7 +789,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         if kind != FMI2_TERMINATED {
             return status_not_available(&mut component.instance, kind, "fmi2GetBooleanStatus");
         }
-        if value.is_null() {
+        if !writable(value) {
             return bad_pointer(&mut component.instance, "value");
         }
         // After leaving the mechanism's range the FMU cannot go on from its own state,

@@ -16,7 +16,7 @@
 
 #![allow(non_snake_case)]
 
-use crate::ffi::{self, slice, slice_mut, string, with_component, Api, Component};
+use crate::ffi::{self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component};
 use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
 use crate::logging::MODEL_IDENTIFIER;
 use std::ffi::{c_char, c_int, c_void};
@@ -131,14 +131,7 @@ unsafe fn call(
     to_c(unsafe { with_component(c, Api::Fmi3, function, allowed, body) })
 }
 
-fn bad_pointer(instance: &mut Instance, what: &str) -> Status {
-    instance.fail(&format!("{what} is a null or misaligned pointer"))
-}
 
-/// Whether `pointer` can be written as one `T` (non-null and aligned).
-fn writable<T>(pointer: *mut T) -> bool {
-    !pointer.is_null() && (pointer as usize) % std::mem::align_of::<T>() == 0
-}
 
 /// All variables are scalars, so `nValues` must equal `nValueReferences`.
 fn check_counts(
@@ -854,29 +847,8 @@ pub unsafe extern "C" fn fmi3DoStep(
 /// Pointers as the FMI 3.0 standard specifies.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(c: Fmi3Instance, state: *mut Fmi3FmuState) -> Fmi3Status {
-    let body = |component: &mut Component| {
-        if !writable(state) {
-            return bad_pointer(&mut component.instance, "FMUState");
-        }
-        // SAFETY: non-null and aligned, per the standard a readable and writable fmi3FMUState.
-        let existing = unsafe { *state };
-        if existing.is_null() {
-            let saved = component.instance.save_state();
-            // SAFETY: as above.
-            unsafe { *state = component.add_state(saved) };
-            return Status::Ok;
-        }
-        let snapshot = component.instance.save_state();
-        match component.state_mut(existing) {
-            Some(target) => {
-                *target = *snapshot;
-                Status::Ok
-            }
-            None => component
-                .instance
-                .fail("*FMUState is neither NULL nor a state of this instance"),
-        }
-    };
+    // SAFETY: the standard makes `state` a readable and writable handle pointer (checked for null).
+    let body = |component: &mut Component| unsafe { component.get_fmu_state(state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3GetFMUState", ANY, body) }
 }
@@ -885,15 +857,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(c: Fmi3Instance, state: *mut Fmi3FmuSta
 /// Pointers as the FMI 3.0 standard specifies.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(c: Fmi3Instance, state: Fmi3FmuState) -> Fmi3Status {
-    let body = |component: &mut Component| match component.state_mut(state).map(|s| s.clone()) {
-        Some(saved) => {
-            component.instance.restore_state(&saved);
-            Status::Ok
-        }
-        None => component
-            .instance
-            .fail("FMUState is not a state of this instance"),
-    };
+    let body = |component: &mut Component| component.set_fmu_state(state);
     // SAFETY: `c` is checked by `call`; the state pointer is only used if this component handed it out.
     unsafe { call(c, "fmi3SetFMUState", ANY, body) }
 }
@@ -902,28 +866,8 @@ pub unsafe extern "C" fn fmi3SetFMUState(c: Fmi3Instance, state: Fmi3FmuState) -
 /// Pointers as the FMI 3.0 standard specifies.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(c: Fmi3Instance, state: *mut Fmi3FmuState) -> Fmi3Status {
-    let body = |component: &mut Component| {
-        if state.is_null() {
-            return Status::Ok;
-        }
-        if !writable(state) {
-            return bad_pointer(&mut component.instance, "FMUState");
-        }
-        // SAFETY: non-null and aligned, per the standard a readable and writable fmi3FMUState.
-        let handle = unsafe { *state };
-        if handle.is_null() {
-            return Status::Ok;
-        }
-        if component.free_state(handle) {
-            // SAFETY: as above.
-            unsafe { *state = std::ptr::null_mut() };
-            Status::Ok
-        } else {
-            component
-                .instance
-                .fail("*FMUState is not a state of this instance")
-        }
-    };
+    // SAFETY: the standard makes `state` a readable and writable handle pointer (checked for null).
+    let body = |component: &mut Component| unsafe { component.free_fmu_state(state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3FreeFMUState", ANY, body) }
 }
@@ -936,24 +880,8 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     state: Fmi3FmuState,
     size: *mut usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
-        if !writable(size) {
-            return bad_pointer(&mut component.instance, "size");
-        }
-        let Some(saved) = component.state_mut(state) else {
-            return component
-                .instance
-                .fail("FMUState is not a state of this instance");
-        };
-        match Instance::serialize_state(saved) {
-            Ok(bytes) => {
-                // SAFETY: non-null and aligned, per the standard a writable size_t.
-                unsafe { *size = bytes.len() };
-                Status::Ok
-            }
-            Err(message) => component.instance.fail(&message),
-        }
-    };
+    // SAFETY: the standard makes `size` a writable size_t (checked for null).
+    let body = |component: &mut Component| unsafe { component.serialized_fmu_state_size(state, size) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3SerializedFMUStateSize", ANY, body) }
 }
@@ -967,29 +895,8 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     serialized_state: *mut Fmi3Byte,
     size: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
-        let Some(saved) = component.state_mut(state) else {
-            return component
-                .instance
-                .fail("FMUState is not a state of this instance");
-        };
-        let bytes = match Instance::serialize_state(saved) {
-            Ok(bytes) => bytes,
-            Err(message) => return component.instance.fail(&message),
-        };
-        if size < bytes.len() {
-            return component.instance.fail(&format!(
-                "buffer of {size} bytes is too small: the state needs {} (ask fmi3SerializedFMUStateSize)",
-                bytes.len()
-            ));
-        }
-        // SAFETY: `size` writable bytes per the standard; null checked.
-        let Some(target) = (unsafe { slice_mut(serialized_state, bytes.len()) }) else {
-            return bad_pointer(&mut component.instance, "serializedState");
-        };
-        target.copy_from_slice(&bytes);
-        Status::Ok
-    };
+    // SAFETY: the standard makes the buffer `size` writable bytes (checked for null).
+    let body = |component: &mut Component| unsafe { component.serialize_fmu_state(state, serialized_state, size, "fmi3SerializedFMUStateSize") };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3SerializeFMUState", ANY, body) }
 }
@@ -1003,28 +910,8 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     state: *mut Fmi3FmuState,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
-        // SAFETY: `size` readable bytes per the standard; null checked.
-        let (Some(bytes), true) = (unsafe { slice(serialized_state, size) }, writable(state))
-        else {
-            return bad_pointer(&mut component.instance, "serializedState or FMUState");
-        };
-        let saved = match Instance::deserialize_state(bytes) {
-            Ok(saved) => saved,
-            Err(message) => return component.instance.fail(&message),
-        };
-        // SAFETY: non-null and aligned, per the standard a readable and writable fmi3FMUState.
-        let existing = unsafe { *state };
-        if !existing.is_null() {
-            if let Some(target) = component.state_mut(existing) {
-                *target = *saved;
-                return Status::Ok;
-            }
-        }
-        // SAFETY: as above.
-        unsafe { *state = component.add_state(saved) };
-        Status::Ok
-    };
+    // SAFETY: the standard makes the buffer `size` readable bytes and `state` a handle pointer (checked).
+    let body = |component: &mut Component| unsafe { component.deserialize_fmu_state(serialized_state, size, state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3DeserializeFMUState", ANY, body) }
 }
