@@ -120,3 +120,20 @@ def test_debug_logging_categories_switch_messages(version):
         logging(True, ["logNoSuchCategory"])
     assert "unknown log category" in instance.messages[before][2]
     instance.free()
+
+
+def test_start_at_equilibrium_on_a_tilted_and_displaced_base(version):
+    """startAtEquilibrium solves the equilibrium for the initial base pose: with the
+    base turned by 0.1 rad and moved, the platform starts with no acceleration."""
+    instance = Instance(version)
+    instance.initialize({"base.theta": 0.1, "base.x": 1e-3, "base.y": -2e-3})
+    ax, ay, alpha, vx, vy = instance.get("platform.ax", "platform.ay", "platform.alpha", "platform.vx", "platform.vy")
+    assert abs(ax) < 1e-9 * 9.81 and abs(ay) < 1e-9 * 9.81 and abs(alpha) < 1e-6, (ax, ay, alpha)
+    assert vx == 0.0 and vy == 0.0
+    # Gravity now has a component along the base's x axis, so the legs lean.
+    (qx,) = instance.get("deflection.x")
+    assert qx < -1e-6, qx
+    instance.step(0.0, 1e-2)
+    (ay_later,) = instance.get("platform.ay")
+    assert abs(ay_later) < 1e-6, ay_later
+    instance.free()
