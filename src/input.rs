@@ -155,6 +155,22 @@ impl BaseTrajectory {
         trajectory
     }
 
+    /// Whether `self` and `other` are the same motion (as functions of time):
+    /// the same quadratic, compared at `self`'s start. Exact, so it holds for
+    /// a base at rest or moving only with the built-in sweep, and fails for
+    /// inputs that change from one communication point to the next.
+    pub fn same_motion_as(&self, other: &BaseTrajectory) -> bool {
+        if self == other {
+            return true;
+        }
+        let (pose, velocity, acceleration) = other.at(self.start_time);
+        let (own_pose, own_velocity, own_acceleration) = self.at(self.start_time);
+        pose == own_pose
+            && velocity == own_velocity
+            && acceleration == own_acceleration
+            && self.quadratic == other.quadratic
+    }
+
     /// Pose, velocity and acceleration at time `t`.
     #[inline]
     pub fn at(&self, t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {

@@ -95,6 +95,9 @@ pub struct Core {
     simulation: Option<Simulation>,
     /// Whether `values` holds the outputs for the current time and inputs.
     outputs_current: bool,
+    /// Whether `values` holds the outputs that need only the state (pose,
+    /// velocity, kinetic energy, integrals); cheaper than all outputs.
+    state_outputs_current: bool,
     /// Whether base inputs were set since the simulation last took them.
     inputs_pending: bool,
     /// Input derivatives sent for the next step (FMI 2.0).
@@ -106,6 +109,11 @@ pub struct Core {
 }
 
 impl Core {
+    fn invalidate_outputs(&mut self) {
+        self.outputs_current = false;
+        self.state_outputs_current = false;
+    }
+
     fn new() -> Self {
         let mut values = vec![0.0; VARIABLE_COUNT];
         for variable in &VARIABLES {
@@ -121,6 +129,7 @@ impl Core {
             master_tolerance: None,
             simulation: None,
             outputs_current: false,
+            state_outputs_current: false,
             inputs_pending: true,
             derivatives: [[None; 6]; 2],
             last_successful_time: 0.0,
@@ -334,7 +343,7 @@ impl Instance {
         self.core.stop_time = stop_time;
         self.core.master_tolerance = tolerance;
         self.core.last_successful_time = start_time;
-        self.core.outputs_current = false;
+        self.core.invalidate_outputs();
         Status::Ok
     }
 
@@ -342,7 +351,7 @@ impl Instance {
     pub fn enter_initialization_mode(&mut self) -> Status {
         self.core.mode = Mode::InitializationMode;
         self.core.simulation = None;
-        self.core.outputs_current = false;
+        self.core.invalidate_outputs();
         self.log(
             Status::Ok,
             LogCategory::Events,
@@ -447,16 +456,23 @@ impl Instance {
                 return status;
             }
         }
-        let needs_outputs = vrs.iter().any(|&vr| {
-            by_vr(vr).is_some_and(|v| {
+        let computed = |vr: &u32| {
+            by_vr(*vr).is_some_and(|v| {
                 matches!(
                     v.causality,
                     Causality::Output | Causality::Local | Causality::Independent
                 )
             })
-        });
-        if needs_outputs {
+        };
+        if vrs
+            .iter()
+            .any(|vr| computed(vr) && !from_state_alone(VARIABLES[*vr as usize].id))
+        {
             if let Err(status) = self.ensure_outputs() {
+                return status;
+            }
+        } else if vrs.iter().any(computed) {
+            if let Err(status) = self.ensure_state_outputs() {
                 return status;
             }
         }
@@ -506,7 +522,7 @@ impl Instance {
             match Isolator::new(parameters) {
                 Ok(isolator) => {
                     if let Some(simulation) = &mut self.core.simulation {
-                        simulation.isolator = isolator;
+                        simulation.set_isolator(isolator);
                     }
                 }
                 Err(error) => {
@@ -515,7 +531,7 @@ impl Instance {
                 }
             }
         }
-        self.core.outputs_current = false;
+        self.core.invalidate_outputs();
         Status::Ok
     }
 
@@ -555,7 +571,7 @@ impl Instance {
             self.core.derivatives[order][input] = Some(value);
         }
         self.core.inputs_pending = true;
-        self.core.outputs_current = false;
+        self.core.invalidate_outputs();
         Status::Ok
     }
 
@@ -656,7 +672,7 @@ impl Instance {
         };
         let outcome = simulation.advance(end);
         self.core.derivatives = [[None; 6]; 2];
-        self.core.outputs_current = false;
+        self.core.invalidate_outputs();
         match outcome {
             Ok(()) => {
                 self.core.last_successful_time = end;
@@ -809,7 +825,36 @@ impl Instance {
         }
     }
 
-    /// Makes the stored outputs current.
+    /// Makes the outputs that need only the state current (see [`from_state_alone`]).
+    fn ensure_state_outputs(&mut self) -> Result<(), Status> {
+        if self.core.state_outputs_current || self.core.outputs_current {
+            return Ok(());
+        }
+        if matches!(
+            self.core.mode,
+            Mode::Instantiated | Mode::InitializationMode
+        ) {
+            // The start depends on everything (equilibrium): take the full path.
+            return self.ensure_outputs();
+        }
+        let Some(simulation) = self.core.simulation.as_ref() else {
+            return Err(self.fail("outputs are not available before initialization"));
+        };
+        let platform = simulation.platform();
+        let kinetic = simulation.isolator.kinetic_energy(&platform);
+        let time = simulation.time;
+        let state = simulation.state;
+        let values = &mut self.core.values;
+        values[Var::Time.index()] = time;
+        values[Var::PlatformX.index()..=Var::PlatformOmega.index()].copy_from_slice(&state[..6]);
+        values[Var::EnergyKinetic.index()] = kinetic;
+        values[Var::EnergyDissipated.index()] = state[crate::simulation::state_index::DISSIPATED];
+        values[Var::EnergyBaseWork.index()] = state[crate::simulation::state_index::BASE_WORK];
+        self.core.state_outputs_current = true;
+        Ok(())
+    }
+
+    /// Makes all stored outputs current.
     fn ensure_outputs(&mut self) -> Result<(), Status> {
         if self.core.outputs_current {
             return Ok(());
@@ -873,6 +918,24 @@ impl Instance {
     pub fn state_vector(&self) -> Option<[f64; STATE_SIZE]> {
         self.core.simulation.as_ref().map(|s| s.state)
     }
+}
+
+/// Outputs that are read off the state without evaluating the forces: a
+/// master that records only these pays no right-hand-side evaluation.
+fn from_state_alone(var: Var) -> bool {
+    matches!(
+        var,
+        Var::Time
+            | Var::PlatformX
+            | Var::PlatformY
+            | Var::PlatformTheta
+            | Var::PlatformVx
+            | Var::PlatformVy
+            | Var::PlatformOmega
+            | Var::EnergyKinetic
+            | Var::EnergyDissipated
+            | Var::EnergyBaseWork
+    )
 }
 
 /// Whether `variable` may be set in `mode` (FMI 2.0 §4.2.4 conditions, which
@@ -1043,6 +1106,7 @@ fn build_simulation(core: &Core) -> Result<(Simulation, Option<usize>), String> 
         velocity_source,
         extrapolation_order: v(Var::InputExtrapolationOrder) as usize,
         sweep,
+        interpolate: v(Var::SolverInterpolate) != 0.0,
     };
     let solver = if v(Var::SolverMethod) == 2.0 {
         Solver::RungeKutta4(Rk4::new(v(Var::SolverFixedStep)))

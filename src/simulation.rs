@@ -28,6 +28,8 @@ pub mod state_index {
 }
 
 /// The integrator in use, with its persistent state.
+// One per instance, so the size difference of the variants costs nothing worth a Box.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Solver {
     /// Adaptive Dormand-Prince 5(4).
@@ -55,6 +57,10 @@ pub struct BaseSettings {
     pub extrapolation_order: usize,
     /// Built-in sweep added to the inputs, timed from the start of the simulation.
     pub sweep: Sweep,
+    /// Adaptive method: step across communication points while the base
+    /// motion is unchanged, interpolating there (see `solver.interpolateCommunicationPoints`).
+    #[serde(default)]
+    pub interpolate: bool,
 }
 
 /// The base inputs as set by the master at one communication point.
@@ -150,6 +156,11 @@ pub struct Simulation {
     pub trajectory: BaseTrajectory,
     /// The integrator.
     pub solver: Solver,
+    /// Whether the right-hand side is the same function as during the last
+    /// step (no new input motion, no new parameters), so the integrator may
+    /// reuse the derivative it computed at the end of that step.
+    #[serde(default)]
+    system_unchanged: bool,
 }
 
 /// The right-hand side during one step.
@@ -231,6 +242,7 @@ impl Simulation {
             history: InputHistory::default(),
             trajectory: BaseTrajectory::at_rest(start_time, inputs.pose),
             solver,
+            system_unchanged: false,
         };
         simulation.set_inputs(inputs, derivatives);
         let base = simulation.base_motion(start_time);
@@ -283,6 +295,7 @@ impl Simulation {
             time: self.time,
             pose: inputs.pose,
         });
+        let previous = self.trajectory;
         self.trajectory = BaseTrajectory::reconstruct(
             &self.history,
             inputs.velocity,
@@ -290,6 +303,13 @@ impl Simulation {
             self.base_settings.extrapolation_order,
             derivatives,
         );
+        self.system_unchanged &= self.trajectory.same_motion_as(&previous);
+    }
+
+    /// Replaces the physics (tunable parameters changed between steps).
+    pub fn set_isolator(&mut self, isolator: Isolator) {
+        self.isolator = isolator;
+        self.system_unchanged = false;
     }
 
     /// Base motion (inputs as reconstructed, plus the sweep) at time `t` of the current step.
@@ -317,9 +337,17 @@ impl Simulation {
             sweep: &self.base_settings.sweep,
             start_time: self.start_time,
         };
+        let unchanged = std::mem::replace(&mut self.system_unchanged, true);
         let result = match &mut self.solver {
             Solver::DormandPrince45(solver) => {
-                solver.advance(&system, self.time, &mut self.state, t_end)
+                if unchanged {
+                    solver.system_unchanged();
+                }
+                if unchanged && self.base_settings.interpolate {
+                    solver.advance_interpolating(&system, self.time, &mut self.state, t_end)
+                } else {
+                    solver.advance(&system, self.time, &mut self.state, t_end)
+                }
             }
             Solver::RungeKutta4(solver) => {
                 solver.advance(&system, self.time, &mut self.state, t_end)
@@ -384,6 +412,7 @@ mod tests {
         BaseSettings {
             velocity_source: VelocitySource::FromDisplacement,
             extrapolation_order: 2,
+            interpolate: false,
             sweep: Sweep {
                 amplitude: sweep_amplitude,
                 start_frequency: 0.0,
@@ -551,6 +580,123 @@ mod tests {
             );
         }
         assert!(jumps > 1e-6, "the test must contain pose jumps ({jumps})");
+    }
+
+    #[test]
+    fn reusing_the_last_derivative_changes_no_bit_and_saves_an_evaluation_per_step() {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        let run = |reuse: bool, moving_input: bool| {
+            let (mut simulation, _) = Simulation::start(
+                isolator,
+                settings([0.35e-3, 0.225e-3, 0.01]),
+                adaptive(1e-8, 1e-10),
+                0.0,
+                BaseInputs::default(),
+                &NO_DERIVATIVES,
+                StartCondition::Equilibrium,
+            )
+            .unwrap();
+            let mut states = Vec::new();
+            for k in 0..500 {
+                let t = k as f64 * 1e-3;
+                let inputs = BaseInputs {
+                    pose: [
+                        0.0,
+                        if moving_input {
+                            1e-5 * (30.0 * t).sin()
+                        } else {
+                            2e-4
+                        },
+                        0.0,
+                    ],
+                    velocity: [0.0; 3],
+                };
+                simulation.set_inputs(inputs, &NO_DERIVATIVES);
+                if !reuse {
+                    simulation.system_unchanged = false;
+                }
+                simulation.advance(t + 1e-3).unwrap();
+                states.push(simulation.state);
+            }
+            (states, simulation.solver.statistics().rhs_evaluations)
+        };
+        for moving_input in [false, true] {
+            let (with_reuse, evaluations_reused) = run(true, moving_input);
+            let (without, evaluations_fresh) = run(false, moving_input);
+            assert_eq!(with_reuse, without, "moving input: {moving_input}");
+            if moving_input {
+                // New input motion at every point: nothing may be reused.
+                assert_eq!(evaluations_reused, evaluations_fresh);
+            } else {
+                // Constant input (after the first point): one evaluation saved per step.
+                assert!(
+                    evaluations_fresh - evaluations_reused >= 498,
+                    "{evaluations_fresh} vs {evaluations_reused}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn interpolating_across_communication_points_agrees_within_the_tolerance_at_fewer_evaluations()
+    {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        let run = |interpolate: bool| {
+            let base = BaseSettings {
+                interpolate,
+                ..settings([0.35e-3, 0.225e-3, 0.01])
+            };
+            let (mut simulation, _) = Simulation::start(
+                isolator,
+                base,
+                adaptive(1e-8, 1e-10),
+                0.0,
+                BaseInputs::default(),
+                &NO_DERIVATIVES,
+                StartCondition::Equilibrium,
+            )
+            .unwrap();
+            let mut poses = Vec::new();
+            let mut copy = None;
+            for k in 0..2000 {
+                if k == 1000 {
+                    copy = Some(simulation.clone());
+                }
+                simulation.set_inputs(BaseInputs::default(), &NO_DERIVATIVES);
+                simulation.advance((k + 1) as f64 * 1e-3).unwrap();
+                assert_eq!(simulation.time, (k + 1) as f64 * 1e-3);
+                poses.push(simulation.platform().pose);
+            }
+            // A copy taken mid-run (an FMU state) continues bit for bit.
+            let mut copy = copy.unwrap();
+            for k in 1000..2000 {
+                copy.set_inputs(BaseInputs::default(), &NO_DERIVATIVES);
+                copy.advance((k + 1) as f64 * 1e-3).unwrap();
+            }
+            assert_eq!(copy.state, simulation.state);
+            (poses, simulation.solver.statistics().rhs_evaluations)
+        };
+        let (landing, landing_evaluations) = run(false);
+        let (interpolated, interpolated_evaluations) = run(true);
+        let worst = landing
+            .iter()
+            .zip(&interpolated)
+            .map(|(a, b)| {
+                ((a[0] - b[0]).abs())
+                    .max((a[1] - b[1]).abs())
+                    .max(17e-3 * (a[2] - b[2]).abs())
+            })
+            .fold(0.0, f64::max);
+        // Both within the tolerance of the truth: 1e-8 relative of ~1e-2 m plus 1e-10 absolute.
+        assert!(
+            worst < 1e-9,
+            "interpolated and landing runs differ by {worst:.3e} m"
+        );
+        assert!(
+            (interpolated_evaluations as f64) < 0.6 * landing_evaluations as f64,
+            "{interpolated_evaluations} vs {landing_evaluations} evaluations"
+        );
+        eprintln!("landing {landing_evaluations} evaluations, interpolating {interpolated_evaluations}, difference {worst:.3e} m");
     }
 
     fn final_pose(solver: Solver, communication_step: f64) -> [f64; 3] {

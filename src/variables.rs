@@ -320,6 +320,7 @@ variable_ids!(
     SolverAbsoluteTolerance,
     SolverFixedStep,
     SolverMaxStep,
+    SolverInterpolate,
     BaseVelocitySource,
     InputExtrapolationOrder,
     BaseX,
@@ -551,6 +552,18 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     parameter(Var::SolverAbsoluteTolerance, "solver.absoluteTolerance", Variability::Fixed, 1e-10, None, POSITIVE, "Absolute tolerance of the adaptive method, in state units (m, rad, m/s, rad/s)"),
     fixed(Var::SolverFixedStep, "solver.fixedStep", 1e-4, "s", POSITIVE, "Largest internal step of RungeKutta4 (each communication step is split into equal steps no larger)"),
     fixed(Var::SolverMaxStep, "solver.maxStep", 1e-2, "s", POSITIVE, "Largest internal step of the adaptive method"),
+    Variable {
+        value_type: ValueType::Boolean,
+        ..parameter(
+            Var::SolverInterpolate,
+            "solver.interpolateCommunicationPoints",
+            Variability::Fixed,
+            0.0,
+            None,
+            None,
+            "Adaptive method only: while the inputs leave the base motion unchanged (constant inputs, built-in excitation), step across communication points and take the state there from the continuous extension (order 4) instead of shortening steps to land on each; fewer evaluations at small communication steps",
+        )
+    },
     Variable {
         value_type: ValueType::Enumeration(&VELOCITY_SOURCE),
         ..parameter(Var::BaseVelocitySource, "baseVelocitySource", Variability::Fixed, 1.0, None, None, "Where the base velocity comes from")

@@ -1,8 +1,10 @@
 //! Benchmark (not a test): the FMU on the paper's three-axis sweep (60 s,
 //! 0-30 Hz, X 0.35 mm, Y 0.225 mm, theta 0.01 rad) at 1 ms communication
 //! steps, stepped through the fmi-rs native importer (no Python in the loop),
-//! in both FMI versions. Reports the compute time per simulated second and
-//! per doStep, the median of several runs.
+//! in both FMI versions, with the adaptive method landing on every
+//! communication point (the default) and interpolating across them
+//! (`solver.interpolateCommunicationPoints = true`). Reports the compute time
+//! per simulated second and per doStep, the median of several runs.
 //!
 //!     cargo build --release -p coupled-isolator && cargo bench -p build-fmu --bench fmu
 
@@ -53,7 +55,7 @@ fn vr(name: &str) -> u32 {
 }
 
 /// Seconds for (doStep only, doStep + reading six outputs) over the sweep.
-fn run_fmi2(dir: &Path, guid: &str, read_outputs: bool) -> f64 {
+fn run_fmi2(dir: &Path, guid: &str, read_outputs: bool, interpolate: bool) -> f64 {
     let fmu = FMU2::<CS>::new(
         dir,
         "CoupledIsolator",
@@ -70,6 +72,10 @@ fn run_fmi2(dir: &Path, guid: &str, read_outputs: bool) -> f64 {
     for (name, value) in SWEEP {
         assert_eq!(fmu.setReal(&[vr(name)], &[value]), fmi2Status::Ok);
     }
+    assert_eq!(
+        fmu.setBoolean(&[Var::SolverInterpolate.vr()], &[i32::from(interpolate)]),
+        fmi2Status::Ok
+    );
     assert_eq!(fmu.enterInitializationMode(), fmi2Status::Ok);
     assert_eq!(fmu.exitInitializationMode(), fmi2Status::Ok);
     let refs: Vec<u32> = OUTPUTS.iter().map(|v| v.vr()).collect();
@@ -87,7 +93,7 @@ fn run_fmi2(dir: &Path, guid: &str, read_outputs: bool) -> f64 {
     elapsed
 }
 
-fn run_fmi3(dir: &Path, token: &str, read_outputs: bool) -> f64 {
+fn run_fmi3(dir: &Path, token: &str, read_outputs: bool, interpolate: bool) -> f64 {
     let library = NativeLibrary::load(
         dir.join("binaries")
             .join(fmi_rs::fmi3::native::PLATFORM_TUPLE)
@@ -111,6 +117,10 @@ fn run_fmi3(dir: &Path, token: &str, read_outputs: bool) -> f64 {
     for (name, value) in SWEEP {
         assert_eq!(fmu.setFloat64(&[vr(name)], &[value]), fmi3Status::Ok);
     }
+    assert_eq!(
+        fmu.setBoolean(&[Var::SolverInterpolate.vr()], &[interpolate]),
+        fmi3Status::Ok
+    );
     assert_eq!(fmu.enterInitializationMode(None, 0.0, None), fmi3Status::Ok);
     assert_eq!(fmu.exitInitializationMode(), fmi3Status::Ok);
     let refs: Vec<u32> = OUTPUTS.iter().map(|v| v.vr()).collect();
@@ -158,8 +168,8 @@ fn main() {
     println!("CoupledIsolator FMU, three-axis sweep 0-30 Hz over {DURATION} s, {STEP} s communication steps ({steps} doStep calls),");
     println!("through the fmi-rs native importer; median of {RUNS} runs each.\n");
     println!(
-        "{:<8} {:<22} {:>12} {:>16} {:>14} {:>12}",
-        "FMI", "loop", "total (ms)", "per sim. s (ms)", "per doStep (us)", "x real time"
+        "{:<8} {:<16} {:<22} {:>12} {:>16} {:>14} {:>12}",
+        "FMI", "steps", "loop", "total (ms)", "per sim. s (ms)", "per doStep (us)", "x real time"
     );
     for version in FmiVersion::ALL {
         let fmu = work.path().join(format!("{}.fmu", version.folder_name()));
@@ -167,17 +177,24 @@ fn main() {
         let dir = work.path().join(version.folder_name());
         fmi_rs::zip::extract_zip_archive(&fmu, &dir).expect("extract");
         let token = coupled_isolator::variables::instantiation_token();
-        for read_outputs in [false, true] {
+        for (interpolate, read_outputs) in
+            [(false, false), (false, true), (true, false), (true, true)]
+        {
             let samples: Vec<f64> = (0..RUNS)
                 .map(|_| match version {
-                    FmiVersion::Fmi2 => run_fmi2(&dir, token, read_outputs),
-                    FmiVersion::Fmi3 => run_fmi3(&dir, token, read_outputs),
+                    FmiVersion::Fmi2 => run_fmi2(&dir, token, read_outputs, interpolate),
+                    FmiVersion::Fmi3 => run_fmi3(&dir, token, read_outputs, interpolate),
                 })
                 .collect();
             let total = median(samples);
             println!(
-                "{:<8} {:<22} {:>12.1} {:>16.3} {:>14.3} {:>12.0}",
+                "{:<8} {:<16} {:<22} {:>12.1} {:>16.3} {:>14.3} {:>12.0}",
                 version.folder_name(),
+                if interpolate {
+                    "interpolating"
+                } else {
+                    "landing"
+                },
                 if read_outputs {
                     "doStep + 6 outputs"
                 } else {

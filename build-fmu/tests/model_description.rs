@@ -376,19 +376,33 @@ fn mutate(text: &str, from: &str, to: &str) -> String {
 #[test]
 fn fmi2_structure_checks_catch_mutations() {
     let good = fmi2_model_description();
+    // energy.potential's Outputs entry, as generated: its knowns are time and the base pose.
+    let index = |var: Var| (var.vr() + 1).to_string();
+    let knowns: Vec<String> = output_dependencies(Var::EnergyPotential)
+        .into_iter()
+        .filter(|v| {
+            matches!(
+                v.info().causality,
+                Causality::Input | Causality::Independent
+            )
+        })
+        .map(index)
+        .collect();
+    let entry = |list: &[String]| {
+        format!(
+            "<Unknown index=\"{}\" dependencies=\"{}\"/>",
+            index(Var::EnergyPotential),
+            list.join(" ")
+        )
+    };
+    let original = entry(&knowns);
+    let with_parameter = entry(&[vec![index(Var::L1)], knowns.clone()].concat());
+    let reversed = entry(&knowns.iter().rev().cloned().collect::<Vec<_>>());
     let cases = [
-        // A parameter (index 2, l1) as a known of an output.
-        (
-            "<Unknown index=\"63\" dependencies=\"1 41 42 43\"/>",
-            "<Unknown index=\"63\" dependencies=\"1 2 41 42 43\"/>",
-            "not a known",
-        ),
+        // A parameter (l1) as a known of an output.
+        (original.as_str(), with_parameter.as_str(), "not a known"),
         // Descending dependencies.
-        (
-            "<Unknown index=\"63\" dependencies=\"1 41 42 43\"/>",
-            "<Unknown index=\"63\" dependencies=\"1 43 42 41\"/>",
-            "not ascending",
-        ),
+        (original.as_str(), reversed.as_str(), "not ascending"),
         // A start on a calculated output.
         (
             "initial=\"calculated\">\n      <Real unit=\"N.m\"/>",
@@ -414,23 +428,23 @@ fn fmi2_structure_checks_catch_mutations() {
 #[test]
 fn fmi3_structure_checks_catch_mutations() {
     let good = fmi3_model_description();
+    // energy.kinetic's Output entry, as generated: it depends on m and I.
+    let vr = |var: Var| var.vr().to_string();
+    let entry = |list: &[String]| {
+        format!(
+            "<Output valueReference=\"{}\" dependencies=\"{}\"/>",
+            vr(Var::EnergyKinetic),
+            list.join(" ")
+        )
+    };
+    let original = entry(&[vr(Var::Mass), vr(Var::Inertia)]);
+    let with_output = entry(&[vr(Var::Mass), vr(Var::Inertia), vr(Var::PlatformX)]);
+    let reversed = entry(&[vr(Var::Inertia), vr(Var::Mass)]);
     let cases = [
-        // An output (VR 46) as a known of an output.
-        (
-            "<Output valueReference=\"63\" dependencies=\"17 18\"/>",
-            "<Output valueReference=\"63\" dependencies=\"17 18 46\"/>",
-            "not a known",
-        ),
-        (
-            "<Output valueReference=\"63\" dependencies=\"17 18\"/>",
-            "<Output valueReference=\"63\" dependencies=\"18 17\"/>",
-            "not ascending",
-        ),
-        (
-            "<Output valueReference=\"63\" dependencies=\"17 18\"/>",
-            "",
-            "expected every output once",
-        ),
+        // An output as a known of an output.
+        (original.as_str(), with_output.as_str(), "not a known"),
+        (original.as_str(), reversed.as_str(), "not ascending"),
+        (original.as_str(), "", "expected every output once"),
     ];
     for (from, to, expected) in cases {
         let problems = fmi3_structure_problems(&parse_fmi3(&mutate(&good, from, to)));

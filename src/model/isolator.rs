@@ -147,8 +147,18 @@ impl Isolator {
     /// Relative pose `q` from the absolute platform pose and the base pose (`MODEL.md` §2).
     #[inline]
     pub fn relative_pose(&self, platform_pose: &[f64; 3], base_pose: &[f64; 3]) -> Pose {
+        self.relative_pose_turned(platform_pose, base_pose, base_pose[2].sin_cos())
+    }
+
+    /// [`Self::relative_pose`] with `(sin ts, cos ts)` already known.
+    #[inline]
+    fn relative_pose_turned(
+        &self,
+        platform_pose: &[f64; 3],
+        base_pose: &[f64; 3],
+        (sin_base, cos_base): (f64, f64),
+    ) -> Pose {
         let height = self.mechanism.height;
-        let (sin_base, cos_base) = base_pose[2].sin_cos();
         let dx = platform_pose[0] - base_pose[0];
         let dy = height + platform_pose[1] - base_pose[1];
         [
@@ -280,7 +290,18 @@ impl Isolator {
         platform: &PlatformState,
         base: &BaseMotion,
     ) -> [f64; 3] {
-        let (sin_base, cos_base) = base.pose[2].sin_cos();
+        self.relative_velocity_turned(relative_pose, platform, base, base.pose[2].sin_cos())
+    }
+
+    /// [`Self::relative_velocity`] with `(sin ts, cos ts)` already known.
+    #[inline]
+    fn relative_velocity_turned(
+        &self,
+        relative_pose: &Pose,
+        platform: &PlatformState,
+        base: &BaseMotion,
+        (sin_base, cos_base): (f64, f64),
+    ) -> [f64; 3] {
         let dvx = platform.velocity[0] - base.velocity[0];
         let dvy = platform.velocity[1] - base.velocity[1];
         let omega = base.velocity[2];
@@ -299,8 +320,11 @@ impl Isolator {
         base: &BaseMotion,
     ) -> Result<Response, RangeError> {
         let parameters = &self.parameters;
-        let q = self.relative_pose(&platform.pose, &base.pose);
-        let q_dot = self.relative_velocity(&q, platform, base);
+        // The base pitch's sine and cosine serve the pose, the velocity and the force rotation.
+        let base_trig = base.pose[2].sin_cos();
+        let (sin_base, cos_base) = base_trig;
+        let q = self.relative_pose_turned(&platform.pose, &base.pose, base_trig);
+        let q_dot = self.relative_velocity_turned(&q, platform, base, base_trig);
         let elastic = self.elastic(q)?;
 
         let mut force = [
@@ -325,7 +349,6 @@ impl Isolator {
             dissipation_power += damper_force * q_dot[axis];
         }
 
-        let (sin_base, cos_base) = base.pose[2].sin_cos();
         let fx = cos_base * force[0] - sin_base * force[1];
         let fy = sin_base * force[0] + cos_base * force[1];
         let torque = force[2];

@@ -283,7 +283,18 @@ impl Mechanism {
             });
         }
         let beta = cos_beta.acos();
-        let alpha = py.atan2(px) + cos_psi.acos();
+        // alpha = atan2(Py, Px) + psi. By the angle-addition formulas its cosine
+        // and sine are known without the atan2; where rod 1 points upwards
+        // (sin alpha > 0, all of the mechanism's working range) acos gives it
+        // at a quarter of glibc atan2's cost.
+        let inverse_distance = 1.0 / distance;
+        let cos_alpha = (px * cos_psi - py * sin_psi) * inverse_distance;
+        let sin_alpha = (py * cos_psi + px * sin_psi) * inverse_distance;
+        let alpha = if sin_alpha > 0.0 {
+            cos_alpha.clamp(-1.0, 1.0).acos()
+        } else {
+            sin_alpha.atan2(cos_alpha)
+        };
         let gamma = TAU + s * q[2] - alpha - beta;
         Ok(LegSolution {
             tip: [px, py],

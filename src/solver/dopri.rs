@@ -43,6 +43,14 @@ const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
+// Continuous extension of order 4 (Hairer's DOPRI5 `contd5`, Solving ODE I, II.6).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
 /// PI controller gain on the previous error (Hairer's default `beta`).
 const BETA: f64 = 0.04;
 /// Exponent on the current error: `1/5 - 0.75 * beta`.
@@ -87,6 +95,28 @@ pub struct DormandPrince45<const N: usize> {
     /// Error norm of the last accepted step (floored), for the PI term.
     previous_error_norm: f64,
     statistics: Statistics,
+    /// Where the last call ended and `f` there (the FSAL stage): the next
+    /// call's first stage if the caller vouches that the system is unchanged
+    /// and it starts from exactly this time and state.
+    #[serde(default)]
+    last_end: Option<StepEnd<N>>,
+    /// Set by [`DormandPrince45::system_unchanged`] for the next call only.
+    #[serde(default)]
+    system_unchanged: bool,
+    /// The last step taken by [`DormandPrince45::advance_interpolating`],
+    /// which may reach beyond the time it returned at.
+    #[serde(default)]
+    dense: Option<DenseStep<N>>,
+}
+
+/// Time, state and derivative at the end of the last call.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct StepEnd<const N: usize> {
+    time: f64,
+    #[serde(with = "fixed_array")]
+    state: [f64; N],
+    #[serde(with = "fixed_array")]
+    derivative: [f64; N],
 }
 
 impl<const N: usize> DormandPrince45<N> {
@@ -102,7 +132,19 @@ impl<const N: usize> DormandPrince45<N> {
             step_proposal: None,
             previous_error_norm: ERROR_NORM_FLOOR,
             statistics: Statistics::default(),
+            last_end: None,
+            system_unchanged: false,
+            dense: None,
         }
+    }
+
+    /// Declares that the system of the next [`Integrator::advance`] call is
+    /// the same function as in the previous one (same inputs, same
+    /// parameters). If that call also starts where the previous one ended
+    /// (same time, bit-identical state), the derivative computed there is
+    /// reused as its first stage: one evaluation fewer, the same bits.
+    pub fn system_unchanged(&mut self) {
+        self.system_unchanged = true;
     }
 
     /// Sets the smallest step the controller may use before giving up. The
@@ -256,6 +298,195 @@ impl<const N: usize> DormandPrince45<N> {
         };
         (100.0 * h0).min(h1).min(self.max_step)
     }
+
+    /// Controller after an accepted step of `h_step` (the step tried was
+    /// `h_tried`, larger if shortened to land): updates the proposal and the
+    /// PI memory and returns the next step.
+    fn accept(
+        &mut self,
+        norm: f64,
+        h_step: f64,
+        h_tried: f64,
+        previous_rejected: bool,
+        t: f64,
+    ) -> f64 {
+        self.statistics.accepted_steps += 1;
+        let current = norm.powf(ALPHA);
+        let factor = (current / self.previous_error_norm.powf(BETA) / SAFETY)
+            .clamp(1.0 / MAX_FACTOR, 1.0 / MIN_FACTOR);
+        let mut h_next = (h_step / factor).min(self.max_step);
+        if previous_rejected {
+            h_next = h_next.min(h_step);
+        }
+        if h_step < h_tried && h_next >= h_step {
+            // Shortened only to land (or to halve the rest before landing):
+            // the controller is content with the size it took, so keep the
+            // unshortened proposal for the next call.
+            h_next = h_next.max(h_tried).min(self.max_step);
+        }
+        // Keep time moving; a step this small that fails the tolerance then
+        // ends in StepSizeTooSmall.
+        h_next = h_next.max(self.effective_min_step(t));
+        self.previous_error_norm = norm.max(ERROR_NORM_FLOOR);
+        self.step_proposal = Some(h_next);
+        h_next
+    }
+
+    /// Controller after a rejected step: the step to try next, or the error
+    /// if it falls below the minimum (time `t` is the last accepted).
+    fn reject<E>(
+        &mut self,
+        rejection: Rejection<E>,
+        h_step: f64,
+        t: f64,
+    ) -> Result<f64, SolverError<E>> {
+        self.statistics.rejected_steps += 1;
+        let min_step = self.effective_min_step(t);
+        match rejection {
+            Rejection::Tolerance(norm) => {
+                let shrink = (norm.powf(ALPHA) / SAFETY).min(1.0 / MIN_FACTOR);
+                let h = h_step / shrink;
+                if h < min_step {
+                    return Err(SolverError::StepSizeTooSmall { time: t, step: h });
+                }
+                Ok(h)
+            }
+            Rejection::Rhs(error) => {
+                let h = h_step * FAILURE_FACTOR;
+                if h < min_step {
+                    return Err(SolverError::Rhs { time: t, error });
+                }
+                Ok(h)
+            }
+            Rejection::NonFinite => {
+                let h = h_step * FAILURE_FACTOR;
+                if h < min_step {
+                    return Err(SolverError::NonFinite { time: t });
+                }
+                Ok(h)
+            }
+        }
+    }
+
+    /// Like [`Integrator::advance`], but steps freely across `t_end` and
+    /// returns the state there from the step's continuous extension (order
+    /// 4) instead of shortening a step to land on it. When the next call
+    /// declares the system unchanged ([`Self::system_unchanged`]) and starts
+    /// at the time and state this one returned, it goes on from the end of
+    /// that step, often without a single evaluation. Much cheaper when the
+    /// end times are closer than the steps the tolerance allows; only valid
+    /// while the system does not change between calls (the caller's promise).
+    pub fn advance_interpolating<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t_start: f64,
+        y: &mut [f64; N],
+        t_end: f64,
+    ) -> Result<(), SolverError<S::Error>> {
+        self.validate(t_start, t_end)
+            .map_err(SolverError::InvalidArguments)?;
+        if t_end == t_start {
+            return Ok(());
+        }
+        let unchanged = std::mem::take(&mut self.system_unchanged);
+        let last_end = self.last_end.take();
+        let dense = self.dense.take();
+        let mut t = t_start;
+        let mut state = *y;
+        let mut k1 = [0.0; N];
+        let continued = match dense {
+            Some(step)
+                if unchanged
+                    && step.start <= t_start
+                    && t_start <= step.end()
+                    && step.at(t_start) == *y =>
+            {
+                if t_end <= step.end() {
+                    *y = step.at(t_end);
+                    self.dense = Some(step);
+                    return Ok(());
+                }
+                t = step.end();
+                state = step.end_state;
+                k1 = step.end_derivative;
+                true
+            }
+            _ => false,
+        };
+        if !continued {
+            match last_end {
+                Some(end) if unchanged && end.time == t_start && end.state == *y => {
+                    k1 = end.derivative
+                }
+                _ => {
+                    self.statistics.rhs_evaluations += 1;
+                    if let Err(error) = system.derivatives(t_start, y, &mut k1) {
+                        return Err(SolverError::Rhs {
+                            time: t_start,
+                            error,
+                        });
+                    }
+                }
+            }
+        }
+        let mut h = match self.step_proposal {
+            Some(h) => h,
+            None => self.initial_step(system, t, &state, &k1),
+        };
+        h = h.min(self.max_step);
+        let mut previous_rejected = false;
+        let (mut y_new, mut k7, mut error, mut quartic) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        loop {
+            let t_new = t + h;
+            let outcome = trial_step(
+                system,
+                t,
+                t_new,
+                h,
+                &state,
+                &k1,
+                &mut y_new,
+                &mut k7,
+                &mut error,
+                &mut quartic,
+                &mut self.statistics.rhs_evaluations,
+            );
+            let rejection = match outcome {
+                Err(rhs_error) => Rejection::Rhs(rhs_error),
+                Ok(()) => {
+                    let norm = self.error_norm(&error, &state, &y_new);
+                    if !norm.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
+                        Rejection::NonFinite
+                    } else if norm > 1.0 {
+                        Rejection::Tolerance(norm)
+                    } else {
+                        let step = DenseStep::new(t, h, &state, &y_new, &k1, &k7, &quartic);
+                        let h_next = self.accept(norm, h, h, previous_rejected, t_new);
+                        previous_rejected = false;
+                        t = t_new;
+                        state = y_new;
+                        k1 = k7;
+                        if t >= t_end {
+                            *y = step.at(t_end);
+                            self.dense = Some(step);
+                            return Ok(());
+                        }
+                        h = h_next;
+                        continue;
+                    }
+                }
+            };
+            previous_rejected = true;
+            match self.reject(rejection, h, t) {
+                Ok(h_next) => h = h_next,
+                Err(error) => {
+                    // The last good state: the end of the last accepted step.
+                    *y = state;
+                    return Err(error);
+                }
+            }
+        }
+    }
 }
 
 /// One trial step of size `h` from `(t, y)`, given `k1 = f(t, y)`.
@@ -275,6 +506,7 @@ fn trial_step<const N: usize, S: OdeSystem<N>>(
     y_new: &mut [f64; N],
     k7: &mut [f64; N],
     error: &mut [f64; N],
+    dense: &mut [f64; N],
     rhs_evaluations: &mut u64,
 ) -> Result<(), S::Error> {
     let mut stage = [0.0; N];
@@ -323,8 +555,89 @@ fn trial_step<const N: usize, S: OdeSystem<N>>(
     for i in 0..N {
         error[i] =
             h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        dense[i] =
+            h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
     }
     Ok(())
+}
+
+/// One accepted step with its continuous extension, so that states inside it
+/// can be read without stepping there.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct DenseStep<const N: usize> {
+    start: f64,
+    step: f64,
+    #[serde(with = "fixed_array")]
+    start_state: [f64; N],
+    #[serde(with = "fixed_array")]
+    difference: [f64; N],
+    #[serde(with = "fixed_array")]
+    bspline: [f64; N],
+    #[serde(with = "fixed_array")]
+    cubic: [f64; N],
+    #[serde(with = "fixed_array")]
+    quartic: [f64; N],
+    #[serde(with = "fixed_array")]
+    end_state: [f64; N],
+    /// `f` at the end (the next step's first stage).
+    #[serde(with = "fixed_array")]
+    end_derivative: [f64; N],
+}
+
+impl<const N: usize> DenseStep<N> {
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        start: f64,
+        step: f64,
+        y0: &[f64; N],
+        y1: &[f64; N],
+        k1: &[f64; N],
+        k7: &[f64; N],
+        quartic: &[f64; N],
+    ) -> Self {
+        let mut difference = [0.0; N];
+        let mut bspline = [0.0; N];
+        let mut cubic = [0.0; N];
+        for i in 0..N {
+            difference[i] = y1[i] - y0[i];
+            bspline[i] = step * k1[i] - difference[i];
+            cubic[i] = difference[i] - step * k7[i] - bspline[i];
+        }
+        Self {
+            start,
+            step,
+            start_state: *y0,
+            difference,
+            bspline,
+            cubic,
+            quartic: *quartic,
+            end_state: *y1,
+            end_derivative: *k7,
+        }
+    }
+
+    fn end(&self) -> f64 {
+        self.start + self.step
+    }
+
+    /// The state at `t` inside the step; exactly the end state at its end.
+    fn at(&self, t: f64) -> [f64; N] {
+        if t == self.end() {
+            return self.end_state;
+        }
+        let theta = (t - self.start) / self.step;
+        let theta1 = 1.0 - theta;
+        let mut y = [0.0; N];
+        for i in 0..N {
+            y[i] = self.start_state[i]
+                + theta
+                    * (self.difference[i]
+                        + theta1
+                            * (self.bspline[i]
+                                + theta * (self.cubic[i] + theta1 * self.quartic[i])));
+        }
+        y
+    }
 }
 
 /// Why a trial step was rejected, for the error reported if the step then
@@ -350,15 +663,22 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
             return Ok(());
         }
 
-        // The first stage is evaluated fresh on every call: the system may
-        // have changed (new inputs) since the previous call ended.
+        // The first stage is evaluated fresh unless the caller vouched that
+        // the system is unchanged and this call starts where the last ended.
+        let unchanged = std::mem::take(&mut self.system_unchanged);
+        let last_end = self.last_end.take();
         let mut k1 = [0.0; N];
-        self.statistics.rhs_evaluations += 1;
-        if let Err(error) = system.derivatives(t_start, y, &mut k1) {
-            return Err(SolverError::Rhs {
-                time: t_start,
-                error,
-            });
+        match last_end {
+            Some(end) if unchanged && end.time == t_start && end.state == *y => k1 = end.derivative,
+            _ => {
+                self.statistics.rhs_evaluations += 1;
+                if let Err(error) = system.derivatives(t_start, y, &mut k1) {
+                    return Err(SolverError::Rhs {
+                        time: t_start,
+                        error,
+                    });
+                }
+            }
         }
 
         let mut h = match self.step_proposal {
@@ -372,6 +692,8 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
         let mut y_new = [0.0; N];
         let mut k7 = [0.0; N];
         let mut error = [0.0; N];
+        let mut dense = [0.0; N];
+        self.dense = None;
 
         loop {
             let remaining = t_end - t;
@@ -396,6 +718,7 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
                 &mut y_new,
                 &mut k7,
                 &mut error,
+                &mut dense,
                 &mut self.statistics.rhs_evaluations,
             );
             let rejection = match outcome {
@@ -408,33 +731,18 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
                         Rejection::Tolerance(norm)
                     } else {
                         // Accepted.
-                        self.statistics.accepted_steps += 1;
                         *y = y_new;
                         k1 = k7;
                         t = t_new;
 
-                        let current = norm.powf(ALPHA);
-                        let factor = (current / self.previous_error_norm.powf(BETA) / SAFETY)
-                            .clamp(1.0 / MAX_FACTOR, 1.0 / MIN_FACTOR);
-                        let mut h_next = (h_step / factor).min(self.max_step);
-                        if previous_rejected {
-                            h_next = h_next.min(h_step);
-                        }
-                        if h_step < h && h_next >= h_step {
-                            // Shortened only to land (or to halve the rest
-                            // before landing): the controller is
-                            // content with the size it took, so keep the
-                            // unshortened proposal for the next call.
-                            h_next = h_next.max(h).min(self.max_step);
-                        }
-                        // Keep time moving; a step this small that fails the
-                        // tolerance then ends in StepSizeTooSmall.
-                        h_next = h_next.max(self.effective_min_step(t));
+                        h = self.accept(norm, h_step, h, previous_rejected, t);
                         previous_rejected = false;
-                        self.previous_error_norm = norm.max(ERROR_NORM_FLOOR);
-                        self.step_proposal = Some(h_next);
-                        h = h_next;
                         if lands {
+                            self.last_end = Some(StepEnd {
+                                time: t_end,
+                                state: *y,
+                                derivative: k1,
+                            });
                             return Ok(());
                         }
                         continue;
@@ -443,30 +751,8 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
             };
 
             // Rejected: y, t, k1 and the persistent state are unchanged.
-            self.statistics.rejected_steps += 1;
             previous_rejected = true;
-            let min_step = self.effective_min_step(t);
-            match rejection {
-                Rejection::Tolerance(norm) => {
-                    let shrink = (norm.powf(ALPHA) / SAFETY).min(1.0 / MIN_FACTOR);
-                    h = h_step / shrink;
-                    if h < min_step {
-                        return Err(SolverError::StepSizeTooSmall { time: t, step: h });
-                    }
-                }
-                Rejection::Rhs(error) => {
-                    h = h_step * FAILURE_FACTOR;
-                    if h < min_step {
-                        return Err(SolverError::Rhs { time: t, error });
-                    }
-                }
-                Rejection::NonFinite => {
-                    h = h_step * FAILURE_FACTOR;
-                    if h < min_step {
-                        return Err(SolverError::NonFinite { time: t });
-                    }
-                }
-            }
+            h = self.reject(rejection, h_step, t)?;
         }
     }
 
@@ -541,7 +827,8 @@ mod tests {
         let mut y = y0;
         let mut k1 = [0.0; N];
         system.derivatives(0.0, &y, &mut k1).ok().unwrap();
-        let (mut y_new, mut k7, mut error, mut evaluations) = ([0.0; N], [0.0; N], [0.0; N], 0);
+        let (mut y_new, mut k7, mut error, mut dense, mut evaluations) =
+            ([0.0; N], [0.0; N], [0.0; N], [0.0; N], 0);
         for index in 0..steps {
             let t = f64::from(index) * h;
             let t_new = if index + 1 == steps { t_end } else { t + h };
@@ -555,6 +842,7 @@ mod tests {
                 &mut y_new,
                 &mut k7,
                 &mut error,
+                &mut dense,
                 &mut evaluations,
             )
             .ok()

@@ -1,0 +1,243 @@
+//! Benchmark (not a test) of the physics core without FMI: the cost of one
+//! right-hand-side evaluation against the transcendental calls it makes, and
+//! the paper's 60 s three-axis sweep through `Simulation` at 1 ms steps.
+//!
+//!     cargo bench --bench core
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use coupled_isolator::excitation::Sweep;
+use coupled_isolator::input::VelocitySource;
+use coupled_isolator::model::{BaseMotion, Isolator, Parameters, PlatformState};
+use coupled_isolator::simulation::{
+    BaseInputs, BaseSettings, Simulation, Solver, StartCondition, STATE_SIZE,
+};
+use coupled_isolator::solver::DormandPrince45;
+
+fn median(mut samples: Vec<f64>) -> f64 {
+    samples.sort_by(f64::total_cmp);
+    samples[samples.len() / 2]
+}
+
+fn time_per_call(iterations: usize, mut body: impl FnMut(usize)) -> f64 {
+    let samples = (0..7)
+        .map(|_| {
+            let started = Instant::now();
+            for i in 0..iterations {
+                body(i);
+            }
+            started.elapsed().as_secs_f64() / iterations as f64
+        })
+        .collect();
+    median(samples)
+}
+
+/// A fixed workload for `valgrind --tool=callgrind` (instruction counts are
+/// repeatable where wall time on a shared machine is not): 100 000 right-hand
+/// sides, then 1 s of the sweep.
+fn callgrind_workload(
+    isolator: &Isolator,
+    platform: &PlatformState,
+    base: &BaseMotion,
+    settings: BaseSettings,
+    solver: Solver,
+) {
+    for i in 0..100_000 {
+        let mut p = *platform;
+        p.pose[1] += (i & 7) as f64 * 1e-9;
+        black_box(isolator.respond(black_box(&p), black_box(base)).unwrap());
+    }
+    let (mut simulation, _) = Simulation::start(
+        *isolator,
+        settings,
+        solver,
+        0.0,
+        BaseInputs::default(),
+        &[[None; 6]; 2],
+        StartCondition::Equilibrium,
+    )
+    .unwrap();
+    for k in 0..1000 {
+        simulation.set_inputs(BaseInputs::default(), &[[None; 6]; 2]);
+        simulation.advance((k + 1) as f64 * 1e-3).unwrap();
+    }
+    black_box(simulation.state);
+}
+
+/// The FMI 2.0 C API called in-process (as an importer would), 6000 steps of
+/// the sweep, for callgrind: what the FMI layer adds to the core.
+fn callgrind_ffi_workload() {
+    use coupled_isolator::fmi2::*;
+    use coupled_isolator::variables::{by_name, instantiation_token, Var};
+    let name = c"bench";
+    let token = std::ffi::CString::new(instantiation_token()).unwrap();
+    // SAFETY: valid strings; a null callback struct means no logger.
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            1,
+            token.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    let sweep = [
+        ("excitation.amplitudeX", 0.35e-3),
+        ("excitation.amplitudeY", 0.225e-3),
+        ("excitation.amplitudeTheta", 0.01),
+        ("excitation.fEnd", 30.0),
+    ];
+    // SAFETY: `c` is a live instance; arrays of the stated lengths.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        for (n, v) in sweep {
+            let vr = by_name(n).unwrap().id.vr();
+            assert_eq!(fmi2SetReal(c, &vr, 1, &v), 0);
+        }
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+        let vrs = [
+            Var::PlatformX.vr(),
+            Var::PlatformY.vr(),
+            Var::PlatformTheta.vr(),
+        ];
+        let mut out = [0.0; 3];
+        for k in 0..6000 {
+            assert_eq!(fmi2DoStep(c, k as f64 * 1e-3, 1e-3, 1), 0);
+            assert_eq!(fmi2GetReal(c, vrs.as_ptr(), 3, out.as_mut_ptr()), 0);
+        }
+        black_box(out);
+        fmi2FreeInstance(c);
+    }
+}
+
+fn main() {
+    if std::env::args().any(|a| a == "--callgrind-ffi") {
+        callgrind_ffi_workload();
+        return;
+    }
+    let callgrind = std::env::args().any(|a| a == "--callgrind");
+    let isolator = Isolator::new(Parameters::default()).unwrap();
+    let q = isolator.static_equilibrium(0.0).unwrap().relative_pose;
+    let base = BaseMotion {
+        pose: [0.1e-3, 0.05e-3, 0.004],
+        velocity: [0.01, 0.02, 0.3],
+    };
+    let platform = PlatformState {
+        pose: isolator.absolute_pose(&q, &base.pose),
+        velocity: [0.003, -0.002, 0.1],
+    };
+    let sweep = Sweep {
+        amplitude: [0.35e-3, 0.225e-3, 0.01],
+        start_frequency: 0.0,
+        end_frequency: 30.0,
+        duration: 60.0,
+    };
+    let settings = BaseSettings {
+        velocity_source: VelocitySource::FromDisplacement,
+        extrapolation_order: 2,
+        sweep,
+        interpolate: std::env::args().any(|a| a == "--interpolate"),
+    };
+    let mut atol = [1e-10; STATE_SIZE];
+    atol[6] = 1e-10 * 1.086 * 9.81;
+    atol[7] = atol[6];
+    if callgrind {
+        callgrind_workload(
+            &isolator,
+            &platform,
+            &base,
+            settings,
+            Solver::DormandPrince45(DormandPrince45::new(1e-8, atol, 1e-2)),
+        );
+        return;
+    }
+    const N: usize = 2_000_000;
+    let rhs = time_per_call(N, |i| {
+        let mut p = platform;
+        p.pose[1] += (i & 7) as f64 * 1e-9;
+        black_box(isolator.respond(black_box(&p), black_box(&base)).unwrap());
+    });
+    // The transcendental calls one evaluation makes: per leg sqrt (|P|), two
+    // acos, one atan2, two sqrt (sin beta, sin psi); sin_cos of the relative
+    // pitch (elastic) and of the base pitch, twice (relative pose and force rotation).
+    let floor = time_per_call(N, |i| {
+        let x = 0.3 + (i & 7) as f64 * 1e-9;
+        let mut sum = 0.0;
+        for leg in 0..4 {
+            let y = x + leg as f64 * 1e-3;
+            sum += (y * y + 0.2).sqrt()
+                + (y * 0.5).acos()
+                + (y * 0.4).acos()
+                + (y * 0.3).atan2(0.7)
+                + (1.0 - y * y * 0.1).sqrt()
+                + (1.0 - y * y * 0.2).sqrt();
+        }
+        let (s1, c1) = (x * 0.01).sin_cos();
+        let (s2, c2) = (x * 0.02).sin_cos();
+        let (s3, c3) = (x * 0.03).sin_cos();
+        black_box(sum + s1 + c1 + s2 + c2 + s3 + c3);
+    });
+    println!("right-hand side (Isolator::respond): {:>7.1} ns", rhs * 1e9);
+    println!("its transcendental calls alone (4 x [3 sqrt, 2 acos, 1 atan2] + 3 sin_cos): {:>7.1} ns ({:.0}% of the evaluation)", floor * 1e9, floor / rhs * 100.0);
+
+    // The sweep through the simulation core, no FMI layer.
+    let samples: Vec<(f64, u64, u64)> = (0..5)
+        .map(|_| {
+            let solver = Solver::DormandPrince45(DormandPrince45::new(1e-8, atol, 1e-2));
+            let (mut simulation, _) = Simulation::start(
+                isolator,
+                settings,
+                solver,
+                0.0,
+                BaseInputs::default(),
+                &[[None; 6]; 2],
+                StartCondition::Equilibrium,
+            )
+            .unwrap();
+            let started = Instant::now();
+            for k in 0..60_000 {
+                simulation.set_inputs(BaseInputs::default(), &[[None; 6]; 2]);
+                simulation.advance((k + 1) as f64 * 1e-3).unwrap();
+            }
+            let elapsed = started.elapsed().as_secs_f64();
+            let stats = simulation.solver.statistics();
+            (elapsed, stats.rhs_evaluations, stats.accepted_steps)
+        })
+        .collect();
+    for (comm, max_step) in [(1e-2, 0.1), (1e-1, 0.1)] {
+        let solver = Solver::DormandPrince45(DormandPrince45::new(1e-8, atol, max_step));
+        let (mut simulation, _) = Simulation::start(
+            isolator,
+            settings,
+            solver,
+            0.0,
+            BaseInputs::default(),
+            &[[None; 6]; 2],
+            StartCondition::Equilibrium,
+        )
+        .unwrap();
+        let n = (60.0 / comm) as usize;
+        for k in 0..n {
+            simulation.set_inputs(BaseInputs::default(), &[[None; 6]; 2]);
+            simulation.advance((k + 1) as f64 * comm).unwrap();
+        }
+        let stats = simulation.solver.statistics();
+        println!("  (rtol 1e-8 unconstrained by {comm} s communication steps: {} accepted, {} rejected steps)", stats.accepted_steps, stats.rejected_steps);
+    }
+    let elapsed = median(samples.iter().map(|s| s.0).collect());
+    let (_, evaluations, steps) = samples[0];
+    println!(
+        "60 s three-axis sweep, 1 ms communication steps, core only: {:.1} ms ({:.0}x real time), {} internal steps, {} evaluations ({:.2} per communication step), {:.0} ns per evaluation all-in",
+        elapsed * 1e3,
+        60.0 / elapsed,
+        steps,
+        evaluations,
+        evaluations as f64 / 60_000.0,
+        elapsed / evaluations as f64 * 1e9
+    );
+}
