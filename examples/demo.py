@@ -18,9 +18,10 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 def transmissibility(t, base, platform, f_max):
     """|FFT(platform)| / |FFT(base)| of the displacement histories (the paper's Eq. for T)."""
-    window = np.hanning(len(t))
-    base_spectrum = np.fft.rfft((base - base.mean()) * window)
-    platform_spectrum = np.fft.rfft((platform - platform.mean()) * window)
+    # No window: a sweep is not a stationary signal, and a taper would weigh
+    # the frequencies by when the sweep passes them (it inflates the peak).
+    base_spectrum = np.fft.rfft(base - base.mean())
+    platform_spectrum = np.fft.rfft(platform - platform.mean())
     frequency = np.fft.rfftfreq(len(t), t[1] - t[0])
     keep = (frequency > 0.3) & (frequency < f_max)
     ratio = np.abs(platform_spectrum[keep]) / np.abs(base_spectrum[keep])
