@@ -115,7 +115,80 @@ fn callgrind_ffi_workload() {
     }
 }
 
+/// The same through the FMI 3.0 C API.
+fn callgrind_ffi3_workload() {
+    use coupled_isolator::fmi3::*;
+    use coupled_isolator::variables::{by_name, instantiation_token, Var};
+    let name = c"bench";
+    let token = std::ffi::CString::new(instantiation_token()).unwrap();
+    // SAFETY: valid strings; no callbacks; no intermediate variables.
+    let c = unsafe {
+        fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            false,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        )
+    };
+    assert!(!c.is_null());
+    let sweep = [
+        ("excitation.amplitudeX", 0.35e-3),
+        ("excitation.amplitudeY", 0.225e-3),
+        ("excitation.amplitudeTheta", 0.01),
+        ("excitation.fEnd", 30.0),
+    ];
+    // SAFETY: `c` is a live instance; arrays of the stated lengths.
+    unsafe {
+        for (n, v) in sweep {
+            let vr = by_name(n).unwrap().id.vr();
+            assert_eq!(fmi3SetFloat64(c, &vr, 1, &v, 1), 0);
+        }
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            0
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), 0);
+        let vrs = [
+            Var::PlatformX.vr(),
+            Var::PlatformY.vr(),
+            Var::PlatformTheta.vr(),
+        ];
+        let mut out = [0.0; 3];
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+        for k in 0..6000 {
+            assert_eq!(
+                fmi3DoStep(
+                    c,
+                    k as f64 * 1e-3,
+                    1e-3,
+                    true,
+                    &mut event,
+                    &mut terminate,
+                    &mut early,
+                    &mut last
+                ),
+                0
+            );
+            assert_eq!(fmi3GetFloat64(c, vrs.as_ptr(), 3, out.as_mut_ptr(), 3), 0);
+        }
+        black_box(out);
+        fmi3FreeInstance(c);
+    }
+}
+
 fn main() {
+    if std::env::args().any(|a| a == "--callgrind-ffi3") {
+        callgrind_ffi3_workload();
+        return;
+    }
     if std::env::args().any(|a| a == "--callgrind-ffi") {
         callgrind_ffi_workload();
         return;

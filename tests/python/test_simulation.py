@@ -224,3 +224,18 @@ def test_two_instances_side_by_side_share_nothing(version):
     assert not np.array_equal(alone_a, alone_b)
     a.free()
     b.free()
+
+
+def test_interpolating_across_communication_points_agrees_with_landing(version):
+    """solver.interpolateCommunicationPoints reads the state at each point off the
+    adaptive method's continuous extension instead of landing there: the same
+    answer within the tolerance, through the same FMI calls."""
+    common = dict(stop_time=3.0, output_interval=1e-3, output=["platform.x", "platform.y", "platform.theta"])
+    start = three_axis() | {"excitation.duration": 3.0}
+    landing = simulate_fmu(fmu_path(version), start_values=start, **common)
+    interpolated = simulate_fmu(fmu_path(version), start_values=start | {"solver.interpolateCommunicationPoints": True}, **common)
+    assert np.array_equal(landing["time"], interpolated["time"])
+    for name, scale in (("platform.x", 1.0), ("platform.y", 1.0), ("platform.theta", 17e-3)):
+        difference = np.max(np.abs(landing[name] - interpolated[name])) * scale
+        assert difference < 1e-9, (name, difference)
+    assert np.ptp(landing["platform.theta"]) > 1e-3  # the sweep moved the platform
