@@ -6,7 +6,9 @@ use crate::excitation::Sweep;
 use crate::input::{InputDerivatives, VelocitySource};
 use crate::logging::LogCategory;
 use crate::model::{Isolator, Parameters};
-use crate::simulation::{BaseInputs, BaseSettings, Simulation, Solver, StartCondition, STATE_SIZE};
+use crate::simulation::{
+    BaseInputs, BaseSettings, FailureKind, Simulation, Solver, StartCondition, STATE_SIZE,
+};
 use crate::solver::{DormandPrince45, Rk4};
 use crate::variables::{
     by_vr, Causality, ValueType, Var, Variability, Variable, VARIABLES, VARIABLE_COUNT,
@@ -681,14 +683,15 @@ impl Instance {
                     last_successful_time: end,
                 }
             }
-            Err(failure) if failure.out_of_range => {
+            Err(failure) if failure.kind != FailureKind::InvalidArguments => {
                 let rolled_back = if let Some(saved) = saved {
                     // As before the call: the FMU's time and state are those at the step's start.
                     self.core.simulation = Some(saved);
                     format!("; the FMU is back at t = {time}, the start of the step")
                 } else {
                     self.core.last_successful_time = failure.last_good_time;
-                    self.core.range_left = true;
+                    // Only a mechanism out of range cannot go on (fmi2Terminated).
+                    self.core.range_left = failure.kind == FailureKind::OutOfRange;
                     self.core.mode = Mode::StepFailed;
                     format!("; the FMU stays at t = {}", failure.last_good_time)
                 };
@@ -1108,8 +1111,10 @@ fn build_simulation(core: &Core) -> Result<(Simulation, Option<usize>), String> 
         sweep,
         interpolate: v(Var::SolverInterpolate) != 0.0,
     };
+    // A validated Integer parameter (>= 1), so the conversion is exact.
+    let max_steps = v(Var::SolverMaxStepsPerCommunicationStep) as u64;
     let solver = if v(Var::SolverMethod) == 2.0 {
-        Solver::RungeKutta4(Rk4::new(v(Var::SolverFixedStep)))
+        Solver::RungeKutta4(Rk4::new(v(Var::SolverFixedStep)).with_max_steps_per_call(max_steps))
     } else {
         let relative_tolerance = core
             .master_tolerance
@@ -1121,11 +1126,10 @@ fn build_simulation(core: &Core) -> Result<(Simulation, Option<usize>), String> 
         let mut atol = [absolute; STATE_SIZE];
         atol[6] = energy_tolerance;
         atol[7] = energy_tolerance;
-        Solver::DormandPrince45(DormandPrince45::new(
-            relative_tolerance,
-            atol,
-            v(Var::SolverMaxStep),
-        ))
+        Solver::DormandPrince45(
+            DormandPrince45::new(relative_tolerance, atol, v(Var::SolverMaxStep))
+                .with_max_steps_per_call(max_steps),
+        )
     };
     let start = if v(Var::StartAtEquilibrium) != 0.0 {
         StartCondition::Equilibrium

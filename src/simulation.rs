@@ -114,8 +114,21 @@ pub struct StepFailure {
     pub last_good_time: f64,
     /// What stopped it.
     pub reason: String,
-    /// Whether the mechanism left its range (as opposed to invalid arguments).
-    pub out_of_range: bool,
+    /// What kind of failure it is.
+    pub kind: FailureKind,
+}
+
+/// The kinds of [`StepFailure`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FailureKind {
+    /// The mechanism left its range (or the motion became too violent to
+    /// integrate): the physics cannot go on from here.
+    OutOfRange,
+    /// The step needed more internal steps than allowed: a smaller
+    /// communication step (or a higher limit) gets through.
+    TooManySteps,
+    /// The request itself was unusable (nothing was done).
+    InvalidArguments,
 }
 
 /// Everything an output can be read from at the current time.
@@ -359,24 +372,40 @@ impl Simulation {
                 Ok(())
             }
             Err(error) => {
-                let (last_good_time, reason, out_of_range) = match error {
-                    SolverError::Rhs { time, error } => (time, error.to_string(), true),
+                let (last_good_time, reason, kind) = match error {
+                    SolverError::Rhs { time, error } => {
+                        (time, error.to_string(), FailureKind::OutOfRange)
+                    }
                     SolverError::StepSizeTooSmall { time, step } => (
                         time,
                         format!(
                             "the integrator needed a step of {step:.3e} s to meet its tolerance \
                              (the motion is too violent or the mechanism is near the end of its range)"
                         ),
-                        true,
+                        FailureKind::OutOfRange,
                     ),
-                    SolverError::NonFinite { time } => (time, "the state became non-finite".to_string(), true),
-                    SolverError::InvalidArguments(why) => (self.time, why.to_string(), false),
+                    SolverError::TooManySteps { time, steps } => (
+                        time,
+                        format!(
+                            "the step needed more than {steps} internal steps \
+                             (solver.maxStepsPerCommunicationStep); use smaller communication steps"
+                        ),
+                        FailureKind::TooManySteps,
+                    ),
+                    SolverError::NonFinite { time } => (
+                        time,
+                        "the state became non-finite".to_string(),
+                        FailureKind::OutOfRange,
+                    ),
+                    SolverError::InvalidArguments(why) => {
+                        (self.time, why.to_string(), FailureKind::InvalidArguments)
+                    }
                 };
                 self.time = last_good_time;
                 Err(StepFailure {
                     last_good_time,
                     reason,
-                    out_of_range,
+                    kind,
                 })
             }
         }
@@ -782,7 +811,7 @@ mod tests {
         )
         .unwrap();
         let failure = simulation.advance(0.1).unwrap_err();
-        assert!(failure.out_of_range);
+        assert_eq!(failure.kind, FailureKind::OutOfRange);
         assert!(failure.last_good_time > 0.0 && failure.last_good_time < 0.1);
         assert_eq!(simulation.time, failure.last_good_time);
         // The state at the last good time is still valid.

@@ -321,6 +321,7 @@ variable_ids!(
     SolverFixedStep,
     SolverMaxStep,
     SolverInterpolate,
+    SolverMaxStepsPerCommunicationStep,
     BaseVelocitySource,
     InputExtrapolationOrder,
     BaseX,
@@ -562,6 +563,18 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
             None,
             None,
             "Adaptive method only: while the inputs leave the base motion unchanged (constant inputs, built-in excitation), step across communication points and take the state there from the continuous extension (order 4) instead of shortening steps to land on each; fewer evaluations at small communication steps",
+        )
+    },
+    Variable {
+        value_type: ValueType::Integer,
+        ..parameter(
+            Var::SolverMaxStepsPerCommunicationStep,
+            "solver.maxStepsPerCommunicationStep",
+            Variability::Fixed,
+            1.0e6,
+            None,
+            Some(1.0),
+            "Most internal steps one doStep may take (each about a microsecond); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end",
         )
     },
     Variable {

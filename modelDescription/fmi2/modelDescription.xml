@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{b1dfffd5-617c-8a38-4c2e-9d70444f0977}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{ed9ad6f9-c90d-79bc-a50a-e0cf6cc950b9}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="CoupledIsolator" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -193,171 +193,174 @@
     <ScalarVariable name="solver.interpolateCommunicationPoints" valueReference="38" description="Adaptive method only: while the inputs leave the base motion unchanged (constant inputs, built-in excitation), step across communication points and take the state there from the continuous extension (order 4) instead of shortening steps to land on each; fewer evaluations at small communication steps" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="baseVelocitySource" valueReference="39" description="Where the base velocity comes from" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.maxStepsPerCommunicationStep" valueReference="39" description="Most internal steps one doStep may take (each about a microsecond); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="baseVelocitySource" valueReference="40" description="Where the base velocity comes from" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="BaseVelocitySource" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="inputExtrapolationOrder" valueReference="40" description="Order of the base-pose extrapolation inside a step when the velocity is derived from displacement (0 hold, 1 linear, 2 quadratic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inputExtrapolationOrder" valueReference="41" description="Order of the base-pose extrapolation inside a step when the velocity is derived from displacement (0 hold, 1 linear, 2 quadratic)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="base.x" valueReference="41" description="Base horizontal displacement" causality="input" variability="continuous">
+    <ScalarVariable name="base.x" valueReference="42" description="Base horizontal displacement" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.y" valueReference="42" description="Base vertical displacement" causality="input" variability="continuous">
+    <ScalarVariable name="base.y" valueReference="43" description="Base vertical displacement" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.theta" valueReference="43" description="Base pitch" causality="input" variability="continuous">
+    <ScalarVariable name="base.theta" valueReference="44" description="Base pitch" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.vx" valueReference="44" description="Base horizontal velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous">
+    <ScalarVariable name="base.vx" valueReference="45" description="Base horizontal velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.vy" valueReference="45" description="Base vertical velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous">
+    <ScalarVariable name="base.vy" valueReference="46" description="Base vertical velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.omega" valueReference="46" description="Base pitch rate (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous">
+    <ScalarVariable name="base.omega" valueReference="47" description="Base pitch rate (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.x" valueReference="47" description="Platform absolute horizontal displacement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.x" valueReference="48" description="Platform absolute horizontal displacement" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.y" valueReference="48" description="Platform absolute vertical displacement from the unloaded configuration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.y" valueReference="49" description="Platform absolute vertical displacement from the unloaded configuration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.theta" valueReference="49" description="Platform absolute pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.theta" valueReference="50" description="Platform absolute pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.vx" valueReference="50" description="Platform absolute horizontal velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.vx" valueReference="51" description="Platform absolute horizontal velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.vy" valueReference="51" description="Platform absolute vertical velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.vy" valueReference="52" description="Platform absolute vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.omega" valueReference="52" description="Platform absolute pitch rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.omega" valueReference="53" description="Platform absolute pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.ax" valueReference="53" description="Platform absolute horizontal acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.ax" valueReference="54" description="Platform absolute horizontal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.ay" valueReference="54" description="Platform absolute vertical acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.ay" valueReference="55" description="Platform absolute vertical acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="platform.alpha" valueReference="55" description="Platform absolute angular acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="platform.alpha" valueReference="56" description="Platform absolute angular acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="deflection.x" valueReference="56" description="Relative horizontal displacement of the platform in the base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="deflection.x" valueReference="57" description="Relative horizontal displacement of the platform in the base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="deflection.y" valueReference="57" description="Relative vertical displacement in the base frame (negative is compression)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="deflection.y" valueReference="58" description="Relative vertical displacement in the base frame (negative is compression)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="deflection.theta" valueReference="58" description="Relative pitch of the platform against the base" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="deflection.theta" valueReference="59" description="Relative pitch of the platform against the base" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="deflection.compression" valueReference="59" description="Normalised compression Ycomp = -deflection.y / h0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="deflection.compression" valueReference="60" description="Normalised compression Ycomp = -deflection.y / h0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="base.fx" valueReference="60" description="Horizontal force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.fx" valueReference="61" description="Horizontal force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="base.fy" valueReference="61" description="Vertical force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.fy" valueReference="62" description="Vertical force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="base.torque" valueReference="62" description="Torque the isolator puts on the base, about the base reference point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.torque" valueReference="63" description="Torque the isolator puts on the base, about the base reference point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.potential" valueReference="63" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.potential" valueReference="64" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="64" description="Kinetic energy of the payload" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="65" description="Kinetic energy of the payload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="65" description="Energy dissipated by all dampers since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="66" description="Energy dissipated by all dampers since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.baseWork" valueReference="66" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.baseWork" valueReference="67" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].alpha" valueReference="67" description="Angle of hinge I of leg 1" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].alpha" valueReference="68" description="Angle of hinge I of leg 1" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].beta" valueReference="68" description="Angle of hinge II of leg 1" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].beta" valueReference="69" description="Angle of hinge II of leg 1" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].gamma" valueReference="69" description="Angle of hinge III of leg 1" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].gamma" valueReference="70" description="Angle of hinge III of leg 1" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].alpha" valueReference="70" description="Angle of hinge I of leg 2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].alpha" valueReference="71" description="Angle of hinge I of leg 2" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].beta" valueReference="71" description="Angle of hinge II of leg 2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].beta" valueReference="72" description="Angle of hinge II of leg 2" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].gamma" valueReference="72" description="Angle of hinge III of leg 2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].gamma" valueReference="73" description="Angle of hinge III of leg 2" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].alpha" valueReference="73" description="Angle of hinge I of leg 3" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].alpha" valueReference="74" description="Angle of hinge I of leg 3" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].beta" valueReference="74" description="Angle of hinge II of leg 3" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].beta" valueReference="75" description="Angle of hinge II of leg 3" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].gamma" valueReference="75" description="Angle of hinge III of leg 3" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].gamma" valueReference="76" description="Angle of hinge III of leg 3" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].alpha" valueReference="76" description="Angle of hinge I of leg 4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].alpha" valueReference="77" description="Angle of hinge I of leg 4" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].beta" valueReference="77" description="Angle of hinge II of leg 4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].beta" valueReference="78" description="Angle of hinge II of leg 4" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].gamma" valueReference="78" description="Angle of hinge III of leg 4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].gamma" valueReference="79" description="Angle of hinge III of leg 4" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="1 42 43 44 45 46 47"/>
-      <Unknown index="55" dependencies="1 42 43 44 45 46 47"/>
-      <Unknown index="56" dependencies="1 42 43 44 45 46 47"/>
-      <Unknown index="57" dependencies="1 42 43 44"/>
-      <Unknown index="58" dependencies="1 42 43 44"/>
-      <Unknown index="59" dependencies="1 42 43 44"/>
-      <Unknown index="60" dependencies="1 42 43 44"/>
-      <Unknown index="61" dependencies="1 42 43 44 45 46 47"/>
-      <Unknown index="62" dependencies="1 42 43 44 45 46 47"/>
-      <Unknown index="63" dependencies="1 42 43 44 45 46 47"/>
-      <Unknown index="64" dependencies="1 42 43 44"/>
-      <Unknown index="65" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies="1 43 44 45 46 47 48"/>
+      <Unknown index="56" dependencies="1 43 44 45 46 47 48"/>
+      <Unknown index="57" dependencies="1 43 44 45 46 47 48"/>
+      <Unknown index="58" dependencies="1 43 44 45"/>
+      <Unknown index="59" dependencies="1 43 44 45"/>
+      <Unknown index="60" dependencies="1 43 44 45"/>
+      <Unknown index="61" dependencies="1 43 44 45"/>
+      <Unknown index="62" dependencies="1 43 44 45 46 47 48"/>
+      <Unknown index="63" dependencies="1 43 44 45 46 47 48"/>
+      <Unknown index="64" dependencies="1 43 44 45 46 47 48"/>
+      <Unknown index="65" dependencies="1 43 44 45"/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="48" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="49" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="50" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="51" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="52" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="53" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="54" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="55" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="56" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="57" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="58" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="59" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="60" dependencies="2 3 4 5 6 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="61" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="62" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="63" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="64" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 42 43 44"/>
-      <Unknown index="65" dependencies="2 3 4 5 7 8 9 10 11 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 40 42 43 44 45 46 47"/>
-      <Unknown index="66" dependencies=""/>
+      <Unknown index="49" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="50" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="51" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="52" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="53" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="54" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="55" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="56" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="57" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="58" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="59" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="60" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="61" dependencies="2 3 4 5 6 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="62" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="63" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="64" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="65" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
+      <Unknown index="66" dependencies="2 3 4 5 7 8 9 10 11 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
       <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -107,6 +107,13 @@ pub struct DormandPrince45<const N: usize> {
     /// which may reach beyond the time it returned at.
     #[serde(default)]
     dense: Option<DenseStep<N>>,
+    /// Most steps (accepted and rejected) one call may take.
+    #[serde(default = "unlimited")]
+    max_steps_per_call: u64,
+}
+
+fn unlimited() -> u64 {
+    u64::MAX
 }
 
 /// Time, state and derivative at the end of the last call.
@@ -135,7 +142,17 @@ impl<const N: usize> DormandPrince45<N> {
             last_end: None,
             system_unchanged: false,
             dense: None,
+            max_steps_per_call: u64::MAX,
         }
+    }
+
+    /// Limits the steps (accepted and rejected) one call may take; a call
+    /// that needs more ends in [`SolverError::TooManySteps`] at its last
+    /// accepted step.
+    #[must_use]
+    pub fn with_max_steps_per_call(mut self, steps: u64) -> Self {
+        self.max_steps_per_call = steps;
+        self
     }
 
     /// Declares that the system of the next [`Integrator::advance`] call is
@@ -436,7 +453,13 @@ impl<const N: usize> DormandPrince45<N> {
         h = h.min(self.max_step);
         let mut previous_rejected = false;
         let (mut y_new, mut k7, mut error, mut quartic) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        let mut steps = 0;
         loop {
+            if steps == self.max_steps_per_call {
+                *y = state;
+                return Err(SolverError::TooManySteps { time: t, steps });
+            }
+            steps += 1;
             let t_new = t + h;
             let outcome = trial_step(
                 system,
@@ -695,7 +718,13 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
         let mut dense = [0.0; N];
         self.dense = None;
 
+        let mut steps = 0;
         loop {
+            if steps == self.max_steps_per_call {
+                // y is the state at t, the end of the last accepted step.
+                return Err(SolverError::TooManySteps { time: t, steps });
+            }
+            steps += 1;
             let remaining = t_end - t;
             // Land exactly on t_end rather than overshoot or leave a sliver;
             // if stretching to land would break max_step, halve the rest.
@@ -1088,6 +1117,44 @@ mod tests {
         // Gave up once a step of 4e-3 (shrunk below 1e-3) still failed.
         assert!(time < crossing && crossing - time < 1e-2, "time {time}");
         assert!(crossing - time > 1e-6, "time {time}");
+    }
+
+    #[test]
+    fn a_call_stops_at_its_step_limit_with_the_last_accepted_state() {
+        let limit = 50;
+        for interpolating in [false, true] {
+            let mut limited =
+                DormandPrince45::new(1e-8, [1e-8; 2], 1e-2).with_max_steps_per_call(limit);
+            let mut y = [0.0, 1.0];
+            let result = if interpolating {
+                limited.advance_interpolating(&Oscillator, 0.0, &mut y, 1e300)
+            } else {
+                limited.advance(&Oscillator, 0.0, &mut y, 1e300)
+            };
+            let Err(SolverError::TooManySteps { time, steps }) = result else {
+                panic!("expected TooManySteps, got {result:?}");
+            };
+            assert_eq!(steps, limit);
+            let statistics = limited.statistics();
+            assert_eq!(statistics.accepted_steps + statistics.rejected_steps, limit);
+            // The state is the one at `time`: an unlimited run to `time` agrees.
+            let mut free = DormandPrince45::new(1e-8, [1e-8; 2], 1e-2);
+            let mut reference = [0.0, 1.0];
+            free.advance(&Oscillator, 0.0, &mut reference, time)
+                .unwrap();
+            assert!(
+                time > 0.0 && time <= limit as f64 * 1e-2 * (1.0 + 1e-12),
+                "time {time}"
+            );
+            for i in 0..2 {
+                assert!((y[i] - reference[i]).abs() < 1e-7, "{y:?} vs {reference:?}");
+            }
+            // The limit is per call: the next call goes on from there.
+            let mut y_next = y;
+            limited
+                .advance(&Oscillator, time, &mut y_next, time + 0.1)
+                .unwrap();
+        }
     }
 
     /// `y' = 1` for `y < 0.5`, NaN beyond: NaN must never be accepted.

@@ -47,6 +47,16 @@ pub enum SolverError<E> {
         /// Step size that would have been needed.
         step: f64,
     },
+    /// The call needed more internal steps (accepted and rejected) than its
+    /// limit allows; `y` holds the state at `time`, the last accepted step.
+    /// Bounds the work of one call, so that no request (an enormous interval,
+    /// a very stiff system) can keep the caller busy without end.
+    TooManySteps {
+        /// Time reached.
+        time: f64,
+        /// Steps taken in the call (for [`Rk4`]: steps it would have needed).
+        steps: u64,
+    },
     /// Non-finite state produced (only reachable through a broken right-hand
     /// side that returns `Ok` with NaN or infinite derivatives).
     NonFinite {

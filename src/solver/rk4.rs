@@ -21,6 +21,13 @@ const MAX_STEPS_PER_CALL: f64 = 9.007_199_254_740_992e15; // 2^53
 pub struct Rk4<const N: usize> {
     step: f64,
     statistics: Statistics,
+    /// Most steps one call may take; a call that needs more is refused whole.
+    #[serde(default = "unlimited")]
+    max_steps_per_call: u64,
+}
+
+fn unlimited() -> u64 {
+    u64::MAX
 }
 
 impl<const N: usize> Rk4<N> {
@@ -29,7 +36,16 @@ impl<const N: usize> Rk4<N> {
         Self {
             step,
             statistics: Statistics::default(),
+            max_steps_per_call: u64::MAX,
         }
+    }
+
+    /// Limits the steps one call may take; a call that needs more is refused
+    /// before any step with [`SolverError::TooManySteps`] at its start time.
+    #[must_use]
+    pub fn with_max_steps_per_call(mut self, steps: u64) -> Self {
+        self.max_steps_per_call = steps;
+        self
     }
 
     /// Largest internal step.
@@ -77,6 +93,12 @@ impl<const N: usize> Integrator<N> for Rk4<N> {
         let steps = self
             .step_count(interval)
             .map_err(SolverError::InvalidArguments)?;
+        if steps > self.max_steps_per_call {
+            return Err(SolverError::TooManySteps {
+                time: t_start,
+                steps,
+            });
+        }
         let h = interval / steps as f64;
         let half = 0.5 * h;
 
@@ -169,6 +191,24 @@ mod tests {
         let coarse = max_error(&solve(system, y0, t_end, step).0, &exact);
         let fine = max_error(&solve(system, y0, t_end, step / 2.0).0, &exact);
         ((coarse / fine).log2(), coarse, fine)
+    }
+
+    #[test]
+    fn a_call_needing_more_steps_than_its_limit_is_refused_whole() {
+        let mut solver = Rk4::new(1e-3).with_max_steps_per_call(100);
+        let mut y = [0.0, 1.0];
+        let result = solver.advance(&Oscillator, 0.0, &mut y, 1.0);
+        assert_eq!(
+            result,
+            Err(SolverError::TooManySteps {
+                time: 0.0,
+                steps: 1000
+            })
+        );
+        assert_eq!(y, [0.0, 1.0]);
+        assert_eq!(solver.statistics().rhs_evaluations, 0);
+        // Within the limit it steps as before.
+        solver.advance(&Oscillator, 0.0, &mut y, 0.1).unwrap();
     }
 
     #[test]

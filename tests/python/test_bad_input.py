@@ -135,3 +135,28 @@ def test_step_that_leaves_the_range_is_discarded_with_the_last_good_time(version
         assert time <= last < time + h
     instance.free()
     still_works(version)
+
+
+def test_a_step_too_long_to_compute_is_discarded_not_hung(version):
+    """doStep(0, 1e300): the work limit stops it after solver.maxStepsPerCommunicationStep
+    internal steps (with maxStep 10 ms: 10 s of simulated time) instead of computing forever.
+    Discard, not the end: FMI 3.0 rolls back, FMI 2.0 keeps the good part and does not ask to
+    terminate; a smaller step then goes on."""
+    instance = Instance(version)
+    instance.initialize({"solver.maxStepsPerCommunicationStep": 1000})
+    with pytest.raises(ERRORS) as raised:
+        instance.step(0.0, 1e300)
+    assert raised.value.status == 2, raised.value.status  # Discard
+    discards = [m for m in instance.messages if m[0] == 2]
+    assert discards and "more than 1000 internal steps" in discards[-1][2], instance.messages[-3:]
+    if version == "2.0":
+        from fmpy.fmi2 import fmi2LastSuccessfulTime, fmi2Terminated
+
+        last = instance.fmu.getRealStatus(fmi2LastSuccessfulTime)
+        assert 1.0 < last <= 10.0 + 1e-9, last  # 1000 steps of at most 10 ms
+        assert instance.fmu.getBooleanStatus(fmi2Terminated) == 0
+    else:
+        # Rolled back: the same instance steps on from t = 0.
+        instance.step(0.0, 1e-3)
+        assert math.isfinite(instance.get("platform.y")[0])
+    instance.free()
