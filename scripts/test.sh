@@ -6,6 +6,8 @@ cd "$root"
 echo "== formatting and lints"
 cargo fmt --all -- --check
 cargo clippy --release --quiet --workspace --all-targets -- -D warnings
+echo "== panic guard (test-only hook; runs first: the FMU build below replaces its library)"
+cargo test --release --quiet --features panic-hook --test panic_guard
 echo "== building the FMUs"
 "$root/scripts/build-fmus.sh"
 echo "== Rust tests (unit, model-description, fmi-rs importer)"

@@ -152,11 +152,7 @@ pub unsafe fn with_component(
     match outcome {
         Ok(Ok(status)) | Ok(Err(status)) => status,
         Err(payload) => {
-            let what = payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown panic".to_string());
+            let what = panic_message(payload.as_ref());
             // Logging itself could panic (a broken sink); never let that escape either.
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 component.instance.fail(&format!("internal error (caught panic: {what}); the instance is in its error state, reset or restore a saved state"))
@@ -168,7 +164,71 @@ pub unsafe fn with_component(
 
 /// Runs `body`, turning a panic into `fallback` (for exports without an instance).
 pub fn guard<R>(fallback: R, body: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(body)).unwrap_or(fallback)
+    guard_reporting(fallback, |_| {}, body)
+}
+
+/// Like [`guard`], and hands the panic message to `report` (instantiation
+/// logs it through the importer's callback).
+pub fn guard_reporting<R>(fallback: R, report: impl FnOnce(&str), body: impl FnOnce() -> R) -> R {
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "panic-hook")]
+        if PANIC_NEXT_GUARD.with(|flag| flag.replace(false)) {
+            panic!("panic forced by the test hook");
+        }
+        body()
+    }));
+    match outcome {
+        Ok(value) => value,
+        Err(payload) => {
+            let what = panic_message(payload.as_ref());
+            // Reporting could panic too (a broken logger); never let that escape either.
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                report(&format!("internal error (caught panic: {what})"))
+            }));
+            fallback
+        }
+    }
+}
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string())
+}
+
+#[cfg(feature = "panic-hook")]
+thread_local! {
+    /// Test hook: the next [`guard`]ed call on this thread panics.
+    static PANIC_NEXT_GUARD: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Test hook (feature `panic-hook`, never in a shipped FMU): the next FMI call
+/// on `instance` (an FMI 2.0 or 3.0 instance; others are ignored) panics inside its guard.
+///
+/// # Safety
+/// As for [`component`].
+#[cfg(feature = "panic-hook")]
+#[no_mangle]
+pub unsafe extern "C" fn coupled_isolator_test_panic_next_call(instance: *mut c_void) {
+    guard((), || {
+        for api in [Api::Fmi2, Api::Fmi3] {
+            // SAFETY: forwarded contract.
+            if let Some(component) = unsafe { component(instance, api) } {
+                component.panic_next_call = true;
+            }
+        }
+    })
+}
+
+/// Test hook (feature `panic-hook`, never in a shipped FMU): the next FMI call
+/// on this thread that runs without an instance (instantiate, free,
+/// fmi3GetVersion) panics inside its guard.
+#[cfg(feature = "panic-hook")]
+#[no_mangle]
+pub extern "C" fn coupled_isolator_test_panic_next_guard() {
+    PANIC_NEXT_GUARD.with(|flag| flag.set(true));
 }
 
 /// A C array as a slice: `None` if it is null (with `len > 0`), misaligned or too long.
@@ -316,7 +376,11 @@ impl Component {
     ///
     /// # Safety
     /// `size` null or pointing to a writable `size_t`.
-    pub unsafe fn serialized_fmu_state_size(&mut self, handle: *mut c_void, size: *mut usize) -> Status {
+    pub unsafe fn serialized_fmu_state_size(
+        &mut self,
+        handle: *mut c_void,
+        size: *mut usize,
+    ) -> Status {
         if !writable(size) {
             return bad_pointer(&mut self.instance, "size");
         }
@@ -335,7 +399,13 @@ impl Component {
     ///
     /// # Safety
     /// `buffer` null or pointing to `size` writable bytes.
-    pub unsafe fn serialize_fmu_state(&mut self, handle: *mut c_void, buffer: *mut u8, size: usize, size_function: &str) -> Status {
+    pub unsafe fn serialize_fmu_state(
+        &mut self,
+        handle: *mut c_void,
+        buffer: *mut u8,
+        size: usize,
+        size_function: &str,
+    ) -> Status {
         let bytes = match self.serialized(handle) {
             Ok(bytes) => bytes,
             Err(status) => return status,
@@ -360,7 +430,12 @@ impl Component {
     /// # Safety
     /// `buffer` null or pointing to `size` readable bytes; `state` null or
     /// pointing to a readable and writable state handle.
-    pub unsafe fn deserialize_fmu_state(&mut self, buffer: *const u8, size: usize, state: *mut *mut c_void) -> Status {
+    pub unsafe fn deserialize_fmu_state(
+        &mut self,
+        buffer: *const u8,
+        size: usize,
+        state: *mut *mut c_void,
+    ) -> Status {
         // SAFETY: `size` readable bytes per the standard; null checked.
         let (Some(bytes), true) = (unsafe { slice(buffer, size) }, writable(state)) else {
             return bad_pointer(&mut self.instance, "serializedState or FMUstate");

@@ -6,7 +6,9 @@
 
 #![allow(non_snake_case)]
 
-use crate::ffi::{self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component};
+use crate::ffi::{
+    self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component,
+};
 use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
 use crate::logging::MODEL_IDENTIFIER;
 use std::ffi::{c_char, c_int, c_void, CString};
@@ -104,7 +106,6 @@ unsafe fn call(
     to_c(unsafe { with_component(c, Api::Fmi2, function, allowed, body) })
 }
 
-
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
@@ -127,12 +128,25 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
-    ffi::guard(std::ptr::null_mut(), || {
-        // SAFETY: the standard makes `functions` valid during this call; null is checked.
-        let logger = unsafe { functions.as_ref() }.and_then(|f| f.logger);
-        // SAFETY: as above.
-        let environment =
-            unsafe { functions.as_ref() }.map_or(std::ptr::null_mut(), |f| f.component_environment);
+    // SAFETY: the standard makes `functions` valid during this call; null is checked.
+    let callbacks = unsafe { functions.as_ref() };
+    let logger = callbacks.and_then(|f| f.logger);
+    let environment = callbacks.map_or(std::ptr::null_mut(), |f| f.component_environment);
+    let report_panic = |message: &str| {
+        if let Some(logger) = logger {
+            let sink = Fmi2Sink {
+                logger,
+                environment,
+                instance_name: CString::default(),
+            };
+            sink.log(
+                Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {message}"),
+            );
+        }
+    };
+    ffi::guard_reporting(std::ptr::null_mut(), report_panic, || {
         // SAFETY: a NUL-terminated string or null, per the standard.
         let name = unsafe { string(instance_name) }.map(|s| s.into_owned());
         let sink_name = ffi::c_string(name.as_deref().unwrap_or(""));
@@ -553,7 +567,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> Fmi2Status {
     // SAFETY: the standard makes `size` a writable size_t (checked for null).
-    let body = |component: &mut Component| unsafe { component.serialized_fmu_state_size(state, size) };
+    let body =
+        |component: &mut Component| unsafe { component.serialized_fmu_state_size(state, size) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2SerializedFMUstateSize", ANY, body) }
 }
@@ -568,7 +583,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> Fmi2Status {
     // SAFETY: the standard makes the buffer `size` writable bytes (checked for null).
-    let body = |component: &mut Component| unsafe { component.serialize_fmu_state(state, serialized, size, "fmi2SerializedFMUstateSize") };
+    let body = |component: &mut Component| unsafe {
+        component.serialize_fmu_state(state, serialized, size, "fmi2SerializedFMUstateSize")
+    };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2SerializeFMUstate", ANY, body) }
 }
@@ -583,7 +600,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
     // SAFETY: the standard makes the buffer `size` readable bytes and `state` a handle pointer (checked).
-    let body = |component: &mut Component| unsafe { component.deserialize_fmu_state(serialized, size, state) };
+    let body = |component: &mut Component| unsafe {
+        component.deserialize_fmu_state(serialized, size, state)
+    };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
     unsafe { call(c, "fmi2DeSerializeFMUstate", ANY, body) }
 }

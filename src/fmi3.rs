@@ -16,7 +16,9 @@
 
 #![allow(non_snake_case)]
 
-use crate::ffi::{self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component};
+use crate::ffi::{
+    self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component,
+};
 use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
 use crate::logging::MODEL_IDENTIFIER;
 use std::ffi::{c_char, c_int, c_void};
@@ -131,8 +133,6 @@ unsafe fn call(
     to_c(unsafe { with_component(c, Api::Fmi3, function, allowed, body) })
 }
 
-
-
 /// All variables are scalars, so `nValues` must equal `nValueReferences`.
 fn check_counts(
     instance: &mut Instance,
@@ -192,16 +192,16 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     log_message: Option<Fmi3LogMessageCallback>,
     _intermediate_update: Option<Fmi3IntermediateUpdateCallback>,
 ) -> Fmi3Instance {
-    ffi::guard(std::ptr::null_mut(), || {
-        let report = |message: &str| {
-            report_instantiation_error(
-                log_message,
-                instance_environment,
-                logging_on,
-                "fmi3InstantiateCoSimulation",
-                message,
-            )
-        };
+    let report = |message: &str| {
+        report_instantiation_error(
+            log_message,
+            instance_environment,
+            logging_on,
+            "fmi3InstantiateCoSimulation",
+            message,
+        )
+    };
+    ffi::guard_reporting(std::ptr::null_mut(), report, || {
         // SAFETY: a NUL-terminated string or null, per the standard.
         let Some(name) = (unsafe { string(instance_name) }).map(|s| s.into_owned()) else {
             report("instanceName is null");
@@ -881,7 +881,8 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     size: *mut usize,
 ) -> Fmi3Status {
     // SAFETY: the standard makes `size` a writable size_t (checked for null).
-    let body = |component: &mut Component| unsafe { component.serialized_fmu_state_size(state, size) };
+    let body =
+        |component: &mut Component| unsafe { component.serialized_fmu_state_size(state, size) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3SerializedFMUStateSize", ANY, body) }
 }
@@ -896,7 +897,9 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     size: usize,
 ) -> Fmi3Status {
     // SAFETY: the standard makes the buffer `size` writable bytes (checked for null).
-    let body = |component: &mut Component| unsafe { component.serialize_fmu_state(state, serialized_state, size, "fmi3SerializedFMUStateSize") };
+    let body = |component: &mut Component| unsafe {
+        component.serialize_fmu_state(state, serialized_state, size, "fmi3SerializedFMUStateSize")
+    };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3SerializeFMUState", ANY, body) }
 }
@@ -911,7 +914,9 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     state: *mut Fmi3FmuState,
 ) -> Fmi3Status {
     // SAFETY: the standard makes the buffer `size` readable bytes and `state` a handle pointer (checked).
-    let body = |component: &mut Component| unsafe { component.deserialize_fmu_state(serialized_state, size, state) };
+    let body = |component: &mut Component| unsafe {
+        component.deserialize_fmu_state(serialized_state, size, state)
+    };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
     unsafe { call(c, "fmi3DeserializeFMUState", ANY, body) }
 }

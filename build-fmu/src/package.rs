@@ -15,6 +15,9 @@ pub const ENTRY_MODEL_DESCRIPTION: &str = "modelDescription.xml";
 /// Zip entry of the documentation start page.
 pub const ENTRY_DOCUMENTATION: &str = "documentation/index.html";
 
+/// Name prefix of the test-only exports of the `panic-hook` feature.
+const TEST_HOOK_PREFIX: &[u8] = b"coupled_isolator_test_";
+
 /// Writes the FMU for `version` to `out` (the archive file itself), with
 /// `shared_library` as `binaries/<platform>/CoupledIsolator.so`.
 ///
@@ -30,6 +33,21 @@ pub fn package(version: FmiVersion, shared_library: &Path, out: &Path) -> io::Re
             ),
         )
     })?;
+    // A library built with the `panic-hook` test feature must never ship.
+    if library
+        .windows(TEST_HOOK_PREFIX.len())
+        .any(|window| window == TEST_HOOK_PREFIX)
+    {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            format!(
+                "{} was built with the panic-hook test feature (it exports {}*); \
+                 rebuild it without: cargo build --release -p coupled-isolator",
+                shared_library.display(),
+                String::from_utf8_lossy(TEST_HOOK_PREFIX)
+            ),
+        ));
+    }
     let file = File::create(out).map_err(|error| {
         io::Error::new(
             error.kind(),

@@ -1,0 +1,199 @@
+//! No panic crosses the C boundary: with the test-only hooks of the
+//! `panic-hook` feature, every exported function is made to panic inside its
+//! guard, and each must return Error (or NULL / its fallback), log "caught
+//! panic" and leave the process alive and the instance resettable.
+//!
+//! Run with `cargo test --release --features panic-hook --test panic_guard`
+//! (scripts/test.sh does).
+
+#![cfg(feature = "panic-hook")]
+
+#[path = "robustness/calls.rs"]
+mod calls;
+#[path = "robustness/common.rs"]
+mod common;
+
+use calls::{call, Ctx};
+use common::*;
+use coupled_isolator::{fmi2, fmi3};
+use std::ffi::{c_void, CStr};
+
+extern "C" {
+    /// Makes the next FMI call on `instance` panic inside its guard.
+    fn coupled_isolator_test_panic_next_call(instance: *mut c_void);
+    /// Makes the next guarded call without an instance on this thread panic.
+    fn coupled_isolator_test_panic_next_guard();
+}
+
+/// Keeps the panic message of forced panics off stderr (others still print).
+fn quiet_forced_panics() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let default_hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            let forced = info
+                .payload()
+                .downcast_ref::<&str>()
+                .is_some_and(|m| m.contains("forced by the test hook"));
+            if !forced {
+                default_hook(info);
+            }
+        }));
+    });
+}
+
+fn stepping(version: Version) -> Ctx {
+    let mut fmu = Fmu::new(version, "panic");
+    fmu.init();
+    assert_eq!(fmu.step(0.0, 1e-3).0, OK);
+    Ctx::new(fmu, 1e-3, false)
+}
+
+fn version_of(name: &str) -> Version {
+    if name.starts_with("fmi2") {
+        Version::V2
+    } else {
+        Version::V3
+    }
+}
+
+#[test]
+fn every_exported_function_with_an_instance_catches_a_forced_panic() {
+    quiet_forced_panics();
+    let exported = exported_functions();
+    assert!(exported.len() >= 119, "{exported:?}");
+    let mut problems = Vec::new();
+    let mut guarded = 0;
+    for name in &exported {
+        if WITHOUT_INSTANCE.contains(&name.as_str()) {
+            continue;
+        }
+        let version = version_of(name);
+        let mut x = stepping(version);
+        let start = x.fmu.log.len();
+        if name.ends_with("FreeInstance") {
+            // FreeInstance has no status: the panic must be caught (we are still
+            // running) and, forced before the free, leave the instance to a real free.
+            // SAFETY: no arguments.
+            unsafe { coupled_isolator_test_panic_next_guard() };
+            let c = x.fmu.c;
+            // SAFETY: `c` is live; the forced panic fires before anything is freed.
+            unsafe {
+                match version {
+                    Version::V2 => fmi2::fmi2FreeInstance(c),
+                    Version::V3 => fmi3::fmi3FreeInstance(c),
+                }
+            }
+            assert_eq!(
+                x.fmu.reset(),
+                OK,
+                "{name}: the instance is gone after a caught panic"
+            );
+            guarded += 1;
+            continue;
+        }
+        // SAFETY: a live instance.
+        unsafe { coupled_isolator_test_panic_next_call(x.fmu.c) };
+        let status = call(name, &mut x)
+            .unwrap_or_else(|| panic!("{name} is exported but has no call in calls.rs"));
+        let log = x.fmu.log.text_since(start);
+        if !(status == ERROR || status == FATAL)
+            || !log.contains("caught panic")
+            || !log.contains(name.as_str())
+        {
+            problems.push(format!("{name}: status {status}, log:\n{log}"));
+        }
+        // Still usable: Reset, initialize, step.
+        assert_eq!(x.fmu.reset(), OK, "{name}");
+        x.fmu.init();
+        assert_eq!(x.fmu.step(0.0, 1e-3).0, OK, "{name}");
+        assert!(x.fmu.caught_panic());
+        guarded += 1;
+    }
+    println!(
+        "{guarded} exported functions with an instance forced to panic: {} problems",
+        problems.len()
+    );
+    assert!(problems.is_empty(), "{}", problems.join("\n\n"));
+    assert_eq!(guarded, 41 + 71);
+}
+
+#[test]
+fn functions_without_an_instance_catch_a_forced_panic() {
+    quiet_forced_panics();
+    let log = Box::<Log>::default();
+    let callbacks = Callbacks2::new(&log);
+    let token = token();
+    let environment = (&*log as *const Log).cast_mut().cast();
+    // SAFETY: valid strings and callbacks; the hook only makes the next guarded call panic.
+    unsafe {
+        coupled_isolator_test_panic_next_guard();
+        let c = fmi2::fmi2Instantiate(
+            c"p".as_ptr(),
+            1,
+            token.as_ptr(),
+            std::ptr::null(),
+            callbacks.as_ptr(),
+            0,
+            1,
+        );
+        assert!(c.is_null());
+        coupled_isolator_test_panic_next_guard();
+        let c = fmi3::fmi3InstantiateCoSimulation(
+            c"p".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            true,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            environment,
+            Some(logger3),
+            None,
+        );
+        assert!(c.is_null());
+        coupled_isolator_test_panic_next_guard();
+        assert!(fmi3::fmi3InstantiateModelExchange(
+            c"p".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            true,
+            environment,
+            Some(logger3)
+        )
+        .is_null());
+        coupled_isolator_test_panic_next_guard();
+        assert!(fmi3::fmi3InstantiateScheduledExecution(
+            c"p".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            true,
+            environment,
+            Some(logger3),
+            None,
+            None,
+            None
+        )
+        .is_null());
+        coupled_isolator_test_panic_next_guard();
+        assert_eq!(CStr::from_ptr(fmi3::fmi3GetVersion()).to_str(), Ok("3.0"));
+        // fmi2GetTypesPlatform and fmi2GetVersion return a static string and
+        // contain nothing that can panic; they have no guard.
+        assert_eq!(CStr::from_ptr(fmi2::fmi2GetVersion()).to_str(), Ok("2.0"));
+    }
+    let text = log.all_text();
+    assert_eq!(
+        text.matches("caught panic").count(),
+        2,
+        "both instantiate functions log the caught panic: {text}"
+    );
+    assert!(text.contains("fmi2Instantiate: internal error (caught panic"));
+    assert!(text.contains("fmi3InstantiateCoSimulation: internal error (caught panic"));
+    // And the hooks are spent: instantiation works again.
+    let mut fmu = Fmu::new(Version::V3, "after");
+    fmu.init();
+}

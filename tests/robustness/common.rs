@@ -1,0 +1,552 @@
+//! In-process harness over the exported C API: the `extern "C"` functions of
+//! the `coupled_isolator` rlib are called directly, with Rust logger
+//! callbacks that record every message per instance.
+//!
+//! The FMI 2.0 logger is C-variadic. Defining a variadic function is unstable
+//! in Rust, so [`logger2`] is an ordinary `extern "C"` function with the five
+//! fixed parameters plus a sixth, `text`: the FMU always calls the logger as
+//! `logger(env, name, status, category, "%s", text)`. On x86-64 System V (the
+//! only platform this FMU ships for) the first six integer/pointer arguments
+//! travel in registers rdi, rsi, rdx, rcx, r8, r9 for variadic and fixed calls
+//! alike (a variadic call only adds %al, which the callee ignores), so the
+//! sixth parameter receives the `%s` argument.
+
+#![allow(dead_code)]
+
+use coupled_isolator::fmi2::{self, Fmi2CallbackFunctions};
+use coupled_isolator::fmi3;
+use coupled_isolator::variables::{instantiation_token, Var};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+pub const OK: i32 = 0;
+pub const WARNING: i32 = 1;
+pub const DISCARD: i32 = 2;
+pub const ERROR: i32 = 3;
+pub const FATAL: i32 = 4;
+
+/// One log message: status, category, text.
+pub type Message = (i32, String, String);
+
+/// The messages of one instance.
+#[derive(Default)]
+pub struct Log(pub Mutex<Vec<Message>>);
+
+impl Log {
+    pub fn len(&self) -> usize {
+        self.0.lock().unwrap().len()
+    }
+    pub fn since(&self, start: usize) -> Vec<Message> {
+        self.0.lock().unwrap()[start..].to_vec()
+    }
+    /// All texts logged since `start`, joined.
+    pub fn text_since(&self, start: usize) -> String {
+        self.since(start)
+            .iter()
+            .map(|(status, category, text)| format!("[{status} {category}] {text}"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+    pub fn all_text(&self) -> String {
+        self.text_since(0)
+    }
+    fn push(&self, status: c_int, category: *const c_char, text: *const c_char) {
+        let read = |pointer: *const c_char| {
+            if pointer.is_null() {
+                String::new()
+            } else {
+                // SAFETY: the FMU passes NUL-terminated strings valid during the call.
+                unsafe { CStr::from_ptr(pointer) }
+                    .to_string_lossy()
+                    .into_owned()
+            }
+        };
+        self.0
+            .lock()
+            .unwrap()
+            .push((status, read(category), read(text)));
+    }
+}
+
+/// The FMI 2.0 logger, called by the FMU as `(env, name, status, category, "%s", text)`
+/// (see the module documentation for why a fixed sixth parameter reads the variadic one).
+pub unsafe extern "C" fn logger2(
+    environment: *mut c_void,
+    _instance_name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    _format: *const c_char,
+    text: *const c_char,
+) {
+    // SAFETY: the environment is the `Log` of the instance, alive while the instance lives.
+    let log = unsafe { &*environment.cast::<Log>() };
+    log.push(status, category, text);
+}
+
+/// The FMI 3.0 logger (not variadic).
+pub unsafe extern "C" fn logger3(
+    environment: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: the environment is the `Log` of the instance, alive while the instance lives.
+    let log = unsafe { &*environment.cast::<Log>() };
+    log.push(status, category, message);
+}
+
+type Logger2 = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+/// `fmi2CallbackFunctions` with the test logger (same layout as the FMU's private struct).
+#[repr(C)]
+pub struct Callbacks2 {
+    pub logger: Option<Logger2>,
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    pub component_environment: *mut c_void,
+}
+
+impl Callbacks2 {
+    pub fn new(log: &Log) -> Self {
+        Self {
+            logger: Some(logger2),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: (log as *const Log).cast_mut().cast(),
+        }
+    }
+    pub fn as_ptr(&self) -> *const Fmi2CallbackFunctions {
+        (self as *const Self).cast()
+    }
+}
+
+pub fn token() -> CString {
+    CString::new(instantiation_token()).unwrap()
+}
+
+pub fn vrs(vars: &[Var]) -> Vec<u32> {
+    vars.iter().map(|v| v.vr()).collect()
+}
+
+/// Outputs compared bit for bit in the concurrency and fault tests.
+pub const OUTPUTS: [Var; 21] = [
+    Var::Time,
+    Var::PlatformX,
+    Var::PlatformY,
+    Var::PlatformTheta,
+    Var::PlatformVx,
+    Var::PlatformVy,
+    Var::PlatformOmega,
+    Var::PlatformAx,
+    Var::PlatformAy,
+    Var::PlatformAlpha,
+    Var::DeflectionX,
+    Var::DeflectionY,
+    Var::DeflectionTheta,
+    Var::DeflectionCompression,
+    Var::BaseFx,
+    Var::BaseFy,
+    Var::BaseTorque,
+    Var::EnergyPotential,
+    Var::EnergyKinetic,
+    Var::EnergyDissipated,
+    Var::EnergyBaseWork,
+];
+
+/// Which FMI version.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Version {
+    V2,
+    V3,
+}
+
+pub const VERSIONS: [Version; 2] = [Version::V2, Version::V3];
+
+/// One instance of either version, with its log. Freed on drop.
+pub struct Fmu {
+    pub version: Version,
+    pub c: *mut c_void,
+    pub log: Box<Log>,
+}
+
+// SAFETY: an FMU instance is not tied to the thread that created it; FMI only
+// forbids concurrent calls on one instance, which `&mut self` methods exclude.
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    /// A new instance with logging on.
+    pub fn new(version: Version, name: &str) -> Self {
+        Self::with_logging(version, name, true)
+    }
+
+    pub fn with_logging(version: Version, name: &str, logging_on: bool) -> Self {
+        let log = Box::<Log>::default();
+        let name = CString::new(name).unwrap();
+        let token = token();
+        let c = match version {
+            Version::V2 => {
+                let callbacks = Callbacks2::new(&log);
+                // SAFETY: valid strings and callbacks; the callbacks struct only needs to live during the call.
+                unsafe {
+                    fmi2::fmi2Instantiate(
+                        name.as_ptr(),
+                        1,
+                        token.as_ptr(),
+                        std::ptr::null(),
+                        callbacks.as_ptr(),
+                        0,
+                        c_int::from(logging_on),
+                    )
+                }
+            }
+            Version::V3 => {
+                // SAFETY: valid strings; the environment (`log`) outlives the instance (freed in drop first).
+                unsafe {
+                    fmi3::fmi3InstantiateCoSimulation(
+                        name.as_ptr(),
+                        token.as_ptr(),
+                        std::ptr::null(),
+                        false,
+                        logging_on,
+                        false,
+                        false,
+                        std::ptr::null(),
+                        0,
+                        (&*log as *const Log).cast_mut().cast(),
+                        Some(logger3),
+                        None,
+                    )
+                }
+            }
+        };
+        assert!(!c.is_null(), "instantiation failed: {}", log.all_text());
+        Self { version, c, log }
+    }
+
+    pub fn setup_and_enter(&mut self, start: f64) -> i32 {
+        // SAFETY: `self.c` is a live instance of the matching version.
+        unsafe {
+            match self.version {
+                Version::V2 => {
+                    let status = fmi2::fmi2SetupExperiment(self.c, 0, 0.0, start, 0, 0.0);
+                    if status != OK {
+                        return status;
+                    }
+                    fmi2::fmi2EnterInitializationMode(self.c)
+                }
+                Version::V3 => {
+                    fmi3::fmi3EnterInitializationMode(self.c, false, 0.0, start, false, 0.0)
+                }
+            }
+        }
+    }
+
+    pub fn exit_init(&mut self) -> i32 {
+        // SAFETY: `self.c` is a live instance of the matching version.
+        unsafe {
+            match self.version {
+                Version::V2 => fmi2::fmi2ExitInitializationMode(self.c),
+                Version::V3 => fmi3::fmi3ExitInitializationMode(self.c),
+            }
+        }
+    }
+
+    /// Sets `values` (Real variables) then initializes at t = 0; panics on failure.
+    pub fn init_with(&mut self, values: &[(Var, f64)]) {
+        assert_eq!(self.set(values), OK, "{}", self.log.all_text());
+        assert_eq!(self.setup_and_enter(0.0), OK, "{}", self.log.all_text());
+        assert_eq!(self.exit_init(), OK, "{}", self.log.all_text());
+    }
+
+    pub fn init(&mut self) {
+        self.init_with(&[]);
+    }
+
+    /// doStep; returns the status and (3.0) the last successful time (2.0: NaN).
+    pub fn step(&mut self, t: f64, h: f64) -> (i32, f64) {
+        // SAFETY: `self.c` is a live instance; the out pointers are valid locals.
+        unsafe {
+            match self.version {
+                Version::V2 => (fmi2::fmi2DoStep(self.c, t, h, 1), f64::NAN),
+                Version::V3 => {
+                    let (mut event, mut terminate, mut early, mut last) =
+                        (true, true, true, f64::NAN);
+                    let status = fmi3::fmi3DoStep(
+                        self.c,
+                        t,
+                        h,
+                        false,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    );
+                    assert!(!event && !terminate && !early);
+                    (status, last)
+                }
+            }
+        }
+    }
+
+    /// Gets Real variables; panics unless Ok.
+    pub fn get(&mut self, vars: &[Var]) -> Vec<f64> {
+        let (status, values) = self.try_get(vars);
+        assert_eq!(status, OK, "{}", self.log.all_text());
+        values
+    }
+
+    pub fn try_get(&mut self, vars: &[Var]) -> (i32, Vec<f64>) {
+        let refs = vrs(vars);
+        let mut values = vec![f64::NAN; refs.len()];
+        // SAFETY: `refs` and `values` have `refs.len()` elements.
+        let status = unsafe {
+            match self.version {
+                Version::V2 => {
+                    fmi2::fmi2GetReal(self.c, refs.as_ptr(), refs.len(), values.as_mut_ptr())
+                }
+                Version::V3 => fmi3::fmi3GetFloat64(
+                    self.c,
+                    refs.as_ptr(),
+                    refs.len(),
+                    values.as_mut_ptr(),
+                    values.len(),
+                ),
+            }
+        };
+        (status, values)
+    }
+
+    /// Sets Real variables.
+    pub fn set(&mut self, values: &[(Var, f64)]) -> i32 {
+        let refs: Vec<u32> = values.iter().map(|(v, _)| v.vr()).collect();
+        let numbers: Vec<f64> = values.iter().map(|(_, x)| *x).collect();
+        // SAFETY: `refs` and `numbers` have `refs.len()` elements.
+        unsafe {
+            match self.version {
+                Version::V2 => {
+                    fmi2::fmi2SetReal(self.c, refs.as_ptr(), refs.len(), numbers.as_ptr())
+                }
+                Version::V3 => fmi3::fmi3SetFloat64(
+                    self.c,
+                    refs.as_ptr(),
+                    refs.len(),
+                    numbers.as_ptr(),
+                    numbers.len(),
+                ),
+            }
+        }
+    }
+
+    /// Sets Integer parameters (FMI 3.0: Int32).
+    pub fn set_integer(&mut self, values: &[(Var, i32)]) -> i32 {
+        let refs: Vec<u32> = values.iter().map(|(v, _)| v.vr()).collect();
+        let numbers: Vec<i32> = values.iter().map(|(_, x)| *x).collect();
+        // SAFETY: `refs` and `numbers` have `refs.len()` elements.
+        unsafe {
+            match self.version {
+                Version::V2 => {
+                    fmi2::fmi2SetInteger(self.c, refs.as_ptr(), refs.len(), numbers.as_ptr())
+                }
+                Version::V3 => fmi3::fmi3SetInt32(
+                    self.c,
+                    refs.as_ptr(),
+                    refs.len(),
+                    numbers.as_ptr(),
+                    numbers.len(),
+                ),
+            }
+        }
+    }
+
+    pub fn get_state(&mut self) -> *mut c_void {
+        let mut state = std::ptr::null_mut();
+        // SAFETY: `state` is a valid, writable handle slot.
+        let status = unsafe {
+            match self.version {
+                Version::V2 => fmi2::fmi2GetFMUstate(self.c, &mut state),
+                Version::V3 => fmi3::fmi3GetFMUState(self.c, &mut state),
+            }
+        };
+        assert_eq!(status, OK, "{}", self.log.all_text());
+        state
+    }
+
+    pub fn set_state(&mut self, state: *mut c_void) -> i32 {
+        // SAFETY: the FMU checks the handle against its registry before use.
+        unsafe {
+            match self.version {
+                Version::V2 => fmi2::fmi2SetFMUstate(self.c, state),
+                Version::V3 => fmi3::fmi3SetFMUState(self.c, state),
+            }
+        }
+    }
+
+    pub fn free_state(&mut self, state: &mut *mut c_void) -> i32 {
+        // SAFETY: `state` is a valid, writable handle slot.
+        unsafe {
+            match self.version {
+                Version::V2 => fmi2::fmi2FreeFMUstate(self.c, state),
+                Version::V3 => fmi3::fmi3FreeFMUState(self.c, state),
+            }
+        }
+    }
+
+    pub fn serialize(&mut self, state: *mut c_void) -> Vec<u8> {
+        let mut size = 0usize;
+        // SAFETY: `size` is writable; the buffer below has `size` bytes.
+        unsafe {
+            let status = match self.version {
+                Version::V2 => fmi2::fmi2SerializedFMUstateSize(self.c, state, &mut size),
+                Version::V3 => fmi3::fmi3SerializedFMUStateSize(self.c, state, &mut size),
+            };
+            assert_eq!(status, OK, "{}", self.log.all_text());
+            let mut bytes = vec![0u8; size];
+            let status = match self.version {
+                Version::V2 => fmi2::fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr(), size),
+                Version::V3 => fmi3::fmi3SerializeFMUState(self.c, state, bytes.as_mut_ptr(), size),
+            };
+            assert_eq!(status, OK, "{}", self.log.all_text());
+            bytes
+        }
+    }
+
+    pub fn deserialize(&mut self, bytes: &[u8]) -> *mut c_void {
+        let mut state = std::ptr::null_mut();
+        // SAFETY: `bytes` is readable for its length; `state` is a writable handle slot.
+        let status = unsafe {
+            match self.version {
+                Version::V2 => {
+                    fmi2::fmi2DeSerializeFMUstate(self.c, bytes.as_ptr(), bytes.len(), &mut state)
+                }
+                Version::V3 => {
+                    fmi3::fmi3DeserializeFMUState(self.c, bytes.as_ptr(), bytes.len(), &mut state)
+                }
+            }
+        };
+        assert_eq!(status, OK, "{}", self.log.all_text());
+        state
+    }
+
+    pub fn reset(&mut self) -> i32 {
+        // SAFETY: `self.c` is a live instance of the matching version.
+        unsafe {
+            match self.version {
+                Version::V2 => fmi2::fmi2Reset(self.c),
+                Version::V3 => fmi3::fmi3Reset(self.c),
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> i32 {
+        // SAFETY: `self.c` is a live instance of the matching version.
+        unsafe {
+            match self.version {
+                Version::V2 => fmi2::fmi2Terminate(self.c),
+                Version::V3 => fmi3::fmi3Terminate(self.c),
+            }
+        }
+    }
+
+    /// FMI 2.0 `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time2(&mut self) -> f64 {
+        let mut value = f64::NAN;
+        // SAFETY: `value` is writable.
+        let status = unsafe { fmi2::fmi2GetRealStatus(self.c, 2, &mut value) };
+        assert_eq!(status, OK, "{}", self.log.all_text());
+        value
+    }
+
+    /// FMI 2.0 `fmi2GetBooleanStatus(fmi2Terminated)`.
+    pub fn terminated2(&mut self) -> bool {
+        let mut value = -1;
+        // SAFETY: `value` is writable.
+        let status = unsafe { fmi2::fmi2GetBooleanStatus(self.c, 3, &mut value) };
+        assert_eq!(status, OK, "{}", self.log.all_text());
+        value != 0
+    }
+
+    /// Whether any message so far reports a caught panic.
+    pub fn caught_panic(&self) -> bool {
+        self.log
+            .0
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|(_, _, text)| text.contains("caught panic"))
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        // SAFETY: `self.c` is a live instance of the matching version, freed once.
+        unsafe {
+            match self.version {
+                Version::V2 => fmi2::fmi2FreeInstance(self.c),
+                Version::V3 => fmi3::fmi3FreeInstance(self.c),
+            }
+        }
+    }
+}
+
+/// The `fmi2*`/`fmi3*` symbols the release shared library exports
+/// (`nm -D --defined-only` of the `libcoupled_isolator.so` next to this test's target directory).
+pub fn exported_functions() -> Vec<String> {
+    exported_symbols()
+        .into_iter()
+        .filter(|name| name.starts_with("fmi2") || name.starts_with("fmi3"))
+        .collect()
+}
+
+/// Every dynamic symbol the shared library defines.
+pub fn exported_symbols() -> Vec<String> {
+    let exe = std::env::current_exe().expect("test executable path");
+    // <target>/<profile>/deps/<test binary>  →  <target>/<profile>/libcoupled_isolator.so
+    let library = exe
+        .parent()
+        .and_then(|deps| deps.parent())
+        .map(|profile| profile.join("libcoupled_isolator.so"))
+        .expect("target directory");
+    assert!(
+        library.exists(),
+        "{} is missing (cargo builds it with the tests)",
+        library.display()
+    );
+    let output = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&library)
+        .output()
+        .expect("nm (binutils) runs");
+    assert!(
+        output.status.success(),
+        "nm failed on {}",
+        library.display()
+    );
+    let mut names: Vec<String> = String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter_map(|line| line.split_whitespace().last())
+        .map(str::to_string)
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+/// Exported functions that take no instance.
+pub const WITHOUT_INSTANCE: [&str; 7] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2Instantiate",
+    "fmi3GetVersion",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateScheduledExecution",
+];
