@@ -684,29 +684,44 @@ impl Instance {
                 }
             }
             Err(failure) if failure.kind != FailureKind::InvalidArguments => {
-                let rolled_back = if let Some(saved) = saved {
+                let rolled_back = saved.is_some();
+                let whereabouts = if let Some(saved) = saved {
                     // As before the call: the FMU's time and state are those at the step's start.
                     self.core.simulation = Some(saved);
-                    format!("; the FMU is back at t = {time}, the start of the step")
+                    format!(
+                        "; the FMU is back at t = {time}, the start of the step. \
+                         Retry with a smaller step, or with gentler inputs."
+                    )
                 } else {
                     self.core.last_successful_time = failure.last_good_time;
-                    // Only a mechanism out of range cannot go on (fmi2Terminated).
-                    self.core.range_left = failure.kind == FailureKind::OutOfRange;
+                    // The FMU cannot go on from a partial step by itself (only a
+                    // restored state can), so it asks to terminate: fmpy's FMI 2.0
+                    // loop then stops cleanly at the last good time instead of
+                    // retrying the same step.
+                    self.core.range_left = true;
                     self.core.mode = Mode::StepFailed;
-                    format!("; the FMU stays at t = {}", failure.last_good_time)
+                    format!(
+                        "; the FMU stays at t = {}. Restore a saved state and retry with \
+                         a smaller step, or with gentler inputs.",
+                        failure.last_good_time
+                    )
                 };
                 self.log(
                     Status::Discard,
                     LogCategory::StatusDiscard,
                     &format!(
-                        "step from t = {time} to {end} discarded at t = {}: {}{rolled_back}. \
-                         Restore a saved state and retry with a smaller step, or with gentler inputs.",
+                        "step from t = {time} to {end} discarded at t = {}: {}{whereabouts}",
                         failure.last_good_time, failure.reason
                     ),
                 );
                 StepResult {
                     status: Status::Discard,
-                    last_successful_time: failure.last_good_time,
+                    // The FMU's own time when the call returns (FMI 3.0 lastSuccessfulTime).
+                    last_successful_time: if rolled_back {
+                        time
+                    } else {
+                        failure.last_good_time
+                    },
                 }
             }
             Err(failure) => StepResult {

@@ -140,8 +140,8 @@ def test_step_that_leaves_the_range_is_discarded_with_the_last_good_time(version
 def test_a_step_too_long_to_compute_is_discarded_not_hung(version):
     """doStep(0, 1e300): the work limit stops it after solver.maxStepsPerCommunicationStep
     internal steps (with maxStep 10 ms: 10 s of simulated time) instead of computing forever.
-    Discard, not the end: FMI 3.0 rolls back, FMI 2.0 keeps the good part and does not ask to
-    terminate; a smaller step then goes on."""
+    Discard: FMI 3.0 rolls back and a smaller step then goes on; FMI 2.0 keeps the good part
+    and asks to terminate (only a restored state could go on), so fmpy's loop stops there."""
     instance = Instance(version)
     instance.initialize({"solver.maxStepsPerCommunicationStep": 1000})
     with pytest.raises(ERRORS) as raised:
@@ -154,7 +154,7 @@ def test_a_step_too_long_to_compute_is_discarded_not_hung(version):
 
         last = instance.fmu.getRealStatus(fmi2LastSuccessfulTime)
         assert 1.0 < last <= 10.0 + 1e-9, last  # 1000 steps of at most 10 ms
-        assert instance.fmu.getBooleanStatus(fmi2Terminated) == 0
+        assert instance.fmu.getBooleanStatus(fmi2Terminated) == 1
     else:
         # Rolled back: the same instance steps on from t = 0.
         instance.step(0.0, 1e-3)
