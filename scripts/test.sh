@@ -12,6 +12,8 @@ echo "== building the FMUs"
 "$root/scripts/build-fmus.sh"
 echo "== Rust tests (unit, model-description, fmi-rs importer)"
 cargo test --release --workspace
+echo "== memory check (valgrind)"
+"$root/scripts/memcheck.sh"
 echo "== fmpy tests"
 python="$("$root/scripts/venv.sh")"
 "$python" -m pytest -q "$root/tests/python"

@@ -6,5 +6,8 @@
 
 mod calls;
 mod common;
+mod concurrency;
+mod faults;
 mod fuzz_api;
+mod memory;
 mod state_machine;
