@@ -1,10 +1,12 @@
 //! The physics of the isolator, pure Rust: parameters, leg kinematics, forces,
 //! equations of motion and static equilibrium (`MODEL.md`). No FFI, no FMI.
 
+mod inertia;
 mod isolator;
 mod kinematics;
 mod params;
 
+pub use inertia::{rod_dynamics, rod_momentum_rate, BaseKinematics, RodDynamics, RodMasses};
 pub use isolator::{
     BaseMotion, Elastic, Equilibrium, EquilibriumError, Isolator, PlatformState, Response,
 };
