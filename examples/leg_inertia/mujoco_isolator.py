@@ -3,13 +3,14 @@ the FMU against (issue 8, MODEL.md §9).
 
 Built from the geometry alone, in the x-y plane (z out of the plane, gravity along -y):
 - each leg's rod 1 is a body on a hinge joint at the base (hinge I, spring k1, damper c1);
-- the platform is a body on slide x, slide y and hinge z joints in the inertial frame (or a
-  mocap base's frame, see `base_mocap`); each leg's rod 2 is its child on a hinge joint at the
-  platform (hinge III, spring k3, damper c3);
+- the platform is a body on slide x, slide y and hinge z joints in the inertial frame; each
+  leg's rod 2 is its child on a hinge joint at the platform (hinge III, spring k3, damper c3);
+- the base is fixed, or (`MovingBaseLinkage`) a heavy body on its own three joints driven
+  along a prescribed trajectory;
 - each loop is closed at hinge II by a `connect` equality constraint (the two rod ends share a
   point and turn freely about it), and hinge II's spring and damper act through a fixed tendon
   whose length is the relative rotation of rod 2 against rod 1: the platform's pitch plus the
-  hinge III angle minus the hinge I angle;
+  hinge III angle minus the hinge I angle (minus the base's pitch for a moving base);
 - rods are uniform slender bars, inertia m l^2/12 about their centres.
 
 All joint angles are zero in the undeformed configuration, so the springs' rest positions are 0.
@@ -73,8 +74,13 @@ def _bar_inertial(mass, length, floor):
             f'diaginertia="{transverse!r} {transverse!r} {transverse!r}"/>')
 
 
+BASE_MASS = 1.0e6
+"""Mass (kg) and inertia (kg m^2) of the driven base: the linkage's loads (a few N) change its
+acceleration by about 1e-6 m/s^2."""
+
+
 def build_xml(geometry: Geometry, timestep=1e-4, constraint_timeconst=None, massless_floor=1e-7,
-              base_mocap=False):
+              moving_base=False):
     """MJCF text of the linkage. `constraint_timeconst` is the loop closures' solref time
     constant (default 2 timesteps, MuJoCo's stiffest stable setting)."""
     G = geometry
@@ -101,12 +107,15 @@ def build_xml(geometry: Geometry, timestep=1e-4, constraint_timeconst=None, mass
         equalities.append(
             f'<connect body1="rod1_{index}" body2="rod2_{index}" anchor="{G.l1!r} 0 0" '
             f'solref="{tc!r} 1" solimp="0.9999 0.9999 0.001 0.5 2"/>')
-        # Relative rotation of rod 2 against rod 1 = pitch + hinge III - hinge I.
+        # Relative rotation of rod 2 against rod 1 = platform pitch + hinge III - hinge I
+        # (- base pitch: hinge I is relative to the base).
+        base_term = '<joint joint="base_theta" coef="-1"/>' if moving_base else ""
         tendons.append(f'''
     <fixed name="hingeII_{index}" stiffness="{G.k2!r}" damping="{G.c2!r}" springlength="0">
       <joint joint="platform_theta" coef="1"/>
       <joint joint="hingeIII_{index}" coef="1"/>
       <joint joint="hingeI_{index}" coef="-1"/>
+      {base_term}
     </fixed>''')
     platform = f'''
     <body name="platform" pos="0 {height!r} 0">
@@ -116,8 +125,17 @@ def build_xml(geometry: Geometry, timestep=1e-4, constraint_timeconst=None, mass
       <inertial pos="0 0 0" mass="{G.m!r}" diaginertia="{G.inertia!r} {G.inertia!r} {G.inertia!r}"/>
       {"".join(rods2)}
     </body>'''
-    if base_mocap:
-        legs = f'<body name="base" mocap="true">{"".join(rods1)}</body>'
+    if moving_base:
+        # A base on its own three joints, heavy enough that the linkage cannot move it
+        # measurably; its prescribed acceleration is applied as a force (MovingBaseLinkage).
+        legs = f'''
+    <body name="base" gravcomp="1">
+      <joint name="base_x" type="slide" axis="1 0 0"/>
+      <joint name="base_y" type="slide" axis="0 1 0"/>
+      <joint name="base_theta" type="hinge" axis="0 0 1"/>
+      <inertial pos="0 0 0" mass="{BASE_MASS!r}" diaginertia="{BASE_MASS!r} {BASE_MASS!r} {BASE_MASS!r}"/>
+      {"".join(rods1)}
+    </body>'''
     else:
         legs = "".join(rods1)
     return f'''<mujoco model="compact_isolator">
@@ -162,11 +180,16 @@ class Linkage:
         mujoco.mj_resetData(model, data)
         steps = int(seconds / model.opt.timestep)
         for _ in range(steps):
+            self._hold_base()
             mujoco.mj_step(model, data)
+        self._hold_base()
         model.dof_damping[:] = saved
         data.qvel[:] = 0.0
         mujoco.mj_forward(model, data)
         return self.pose(), self.closure_error()
+
+    def _hold_base(self):
+        """Keeps a movable base at rest at zero (nothing to do for a fixed base)."""
 
     def closure_error(self):
         """Largest distance between the two ends of a closed loop, m."""
@@ -213,3 +236,63 @@ class Linkage:
         physical = sorted(abs(lam.imag) / (2 * math.pi) for lam in eigenvalues
                           if lam.imag > 0 and abs(lam.real) < 1e-2 * abs(lam.imag))
         return physical[:3]
+
+
+class MovingBaseLinkage(Linkage):
+    """The linkage with hinge I on a base body that moves along a prescribed trajectory. The
+    base has its own slide x, slide y and hinge z joints and a huge mass; before each step its
+    pose and velocity are set to the prescribed ones and its prescribed acceleration at the
+    middle of the step is applied as a generalised force (mass times acceleration), so the rods
+    and the loop closures see the base's true motion, velocity and acceleration included."""
+
+    def __init__(self, geometry=Geometry(), **build):
+        super().__init__(geometry, moving_base=True, **build)
+        names = ("base_x", "base_y", "base_theta")
+        self.base = [self.model.joint(n).qposadr[0] for n in names]
+        self.base_dof = [self.model.joint(n).dofadr[0] for n in names]
+
+    def _hold_base(self):
+        self.data.qpos[self.base] = 0.0
+        self.data.qvel[self.base_dof] = 0.0
+        self.data.qfrc_applied[self.base_dof] = 0.0
+
+    def start_moving(self, pose, velocity):
+        """Puts the base at `pose` with `velocity` and the platform at rest relative to it, in
+        the configuration the linkage has now (after `settle`, base at zero)."""
+        data = self.data
+        x, y, theta = self.pose()
+        height = self.geometry.height
+        # Relative pose now (base at zero), then the absolute state for the moved base.
+        qx, qy_h, qt = x, y + height, theta
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        wx, wy = c * qx - s * qy_h, s * qx + c * qy_h
+        data.qpos[self.base] = pose
+        data.qpos[self.platform] = [pose[0] + wx, pose[1] + wy - height, pose[2] + qt]
+        data.qvel[:] = 0.0
+        data.qvel[self.base_dof] = velocity
+        omega = velocity[2]
+        data.qvel[self.platform_dof] = [velocity[0] - omega * wy, velocity[1] + omega * wx, omega]
+        mujoco.mj_forward(self.model, data)
+
+    def run(self, base_motion, t_end, sample_interval):
+        """Moves the base along `base_motion(t) -> (pose, velocity, acceleration)` from time 0
+        and returns the sample times and the platform pose (X, Y, T) at each."""
+        model, data = self.model, self.data
+        h = model.opt.timestep
+        per_sample = int(round(sample_interval / h))
+        samples = int(round(t_end / sample_interval))
+        times = np.arange(samples + 1) * sample_interval
+        poses = np.zeros((samples + 1, 3))
+        poses[0] = self.pose()
+        step = 0
+        for k in range(1, samples + 1):
+            for _ in range(per_sample):
+                pose, velocity, _ = base_motion(step * h)
+                data.qpos[self.base] = pose
+                data.qvel[self.base_dof] = velocity
+                acceleration = base_motion((step + 0.5) * h)[2]
+                data.qfrc_applied[self.base_dof] = BASE_MASS * np.asarray(acceleration)
+                mujoco.mj_step(model, data)
+                step += 1
+            poses[k] = self.pose()
+        return times, poses

@@ -73,3 +73,42 @@ def test_mujoco_with_light_rods_reproduces_the_massless_natural_frequencies(mujo
               f"relative differences {['%.1e' % d for d in differences]}")
         if rod_mass == 1e-5:
             assert max(differences) < 2e-3, differences
+
+
+def test_mujoco_time_response_to_a_turning_base_converges_to_the_fmu():
+    """Base pitch 0.25 rad and sub-millimetre translations at 1.5 Hz for 2 s, from equilibrium:
+    the platform pose of MuJoCo (10 mg rods, driven base) against the FMU's. The difference is
+    MuJoCo's: halving its step (and with it its loop closures' time constant) halves it."""
+    import math
+
+    import numpy as np
+    from fmpy import simulate_fmu
+
+    from conftest import fmu_path
+
+    frequency, amplitude, duration = 1.5, np.array([0.3e-3, 0.2e-3, 0.25]), 2.0
+    omega = 2 * math.pi * frequency
+
+    def base(t):
+        s, c = math.sin(omega * t), math.cos(omega * t)
+        return amplitude * s, amplitude * omega * c, -amplitude * omega * omega * s
+
+    result = simulate_fmu(
+        fmu_path("3.0"), stop_time=duration, output_interval=1e-3,
+        start_values={"excitation.amplitudeX": amplitude[0], "excitation.amplitudeY": amplitude[1],
+                      "excitation.amplitudeTheta": amplitude[2], "excitation.fStart": frequency,
+                      "excitation.fEnd": frequency},
+        output=["platform.x", "platform.y", "platform.theta"])
+    fmu = np.column_stack([result["platform.x"], result["platform.y"], result["platform.theta"]])
+    response = np.ptp(fmu, axis=0) / 2
+    differences = {}
+    for step in (1e-4, 5e-5):
+        linkage = mujoco_isolator.MovingBaseLinkage(geometry_from_fmu(1e-5), timestep=step)
+        linkage.settle()
+        linkage.start_moving(*base(0.0)[:2])
+        _, poses = linkage.run(base, duration, 1e-3)
+        differences[step] = np.abs(poses[: len(fmu)] - fmu).max(axis=0) / response
+        print(f"MuJoCo step {step:g} s: max |MuJoCo - FMU| / response amplitude "
+              f"(X, Y, theta) = {['%.1e' % d for d in differences[step]]}")
+    assert np.all(differences[1e-4] < [1e-3, 5e-3, 1e-3]), differences
+    assert np.all(differences[5e-5] < differences[1e-4] / 1.6), differences
