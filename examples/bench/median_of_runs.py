@@ -6,6 +6,7 @@ targets (each ratio taken within its own run, CPU times).
 """
 
 import json
+import pathlib
 import statistics
 import sys
 
@@ -56,7 +57,7 @@ def main():
     markdown = "--markdown" in sys.argv
     runs = [figures(json.load(open(f))) for f in files]
     keys = list(runs[0])
-    headers = ["figure"] + [f"run {k + 1}" for k in range(len(runs))] + ["median"]
+    headers = ["figure"] + [pathlib.Path(f).stem for f in files] + ["median"]
     rows = []
     for key in keys:
         values = [r.get(key) for r in runs]
