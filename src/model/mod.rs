@@ -2,12 +2,14 @@
 //! equations of motion and static equilibrium (`MODEL.md`). No FFI, no FMI.
 
 mod isolator;
+mod jacobian;
 mod kinematics;
 mod params;
 
 pub use isolator::{
     BaseMotion, Elastic, Equilibrium, EquilibriumError, Isolator, PlatformState, Response,
 };
+pub use jacobian::{known, ResponseJacobian, Rows, KNOWNS};
 pub use kinematics::{LegAngles, LegGeometry, Matrix3, Mechanism, PitchTrig, Pose, RangeError};
 pub use params::{ParameterError, Parameters, DEFAULT_HINGE_STIFFNESS};
 

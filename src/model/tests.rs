@@ -471,3 +471,111 @@ fn default_stiffness_is_the_paper_ratio_scaled_to_the_qzs_load() {
     let force = -isolator().elastic([0.0, -10e-3, 0.0]).unwrap().gradient[1];
     assert_relative(force, 10.57, 1e-14, "QZS load");
 }
+
+/// Values the Jacobian covers, flattened: acceleration, wrench, base load,
+/// relative pose, leg angles, elastic energy.
+fn jacobian_values(model: &Isolator, z: &[f64; KNOWNS]) -> Vec<f64> {
+    let platform = PlatformState {
+        pose: [z[0], z[1], z[2]],
+        velocity: [z[3], z[4], z[5]],
+    };
+    let base = BaseMotion {
+        pose: [z[6], z[7], z[8]],
+        velocity: [z[9], z[10], z[11]],
+    };
+    let r = model.respond(&platform, &base).expect("in range");
+    let mut values = Vec::new();
+    values.extend_from_slice(&r.platform_acceleration);
+    values.extend_from_slice(&r.platform_wrench);
+    values.extend_from_slice(&r.base_load);
+    values.extend_from_slice(&r.relative_pose);
+    for leg in &r.elastic.legs {
+        values.extend_from_slice(&leg.angles);
+    }
+    values.push(r.elastic.energy);
+    values
+}
+
+#[test]
+fn response_jacobian_matches_central_differences() {
+    let mut parameters = Parameters::default();
+    // Damping large enough that the velocity-dependent terms matter.
+    parameters.hinge_damping = [2e-3, 1e-3, 3e-3];
+    parameters.generalised_damping = [0.5, 0.3, 1e-4];
+    let model = Isolator::new(parameters).unwrap();
+    let mut rng = Lcg(7);
+    let mut worst: f64 = 0.0;
+    for _ in 0..40 {
+        let q = rng.pose();
+        let base_pose = [
+            rng.uniform(-2e-3, 2e-3),
+            rng.uniform(-2e-3, 2e-3),
+            rng.uniform(-0.3, 0.3),
+        ];
+        let pose = model.absolute_pose(&q, &base_pose);
+        let mut z = [0.0; KNOWNS];
+        z[0..3].copy_from_slice(&pose);
+        for value in &mut z[3..5] {
+            *value = rng.uniform(-0.05, 0.05);
+        }
+        z[5] = rng.uniform(-2.0, 2.0);
+        z[6..9].copy_from_slice(&base_pose);
+        for value in &mut z[9..11] {
+            *value = rng.uniform(-0.05, 0.05);
+        }
+        z[11] = rng.uniform(-2.0, 2.0);
+
+        let platform = PlatformState {
+            pose,
+            velocity: [z[3], z[4], z[5]],
+        };
+        let base = BaseMotion {
+            pose: base_pose,
+            velocity: [z[9], z[10], z[11]],
+        };
+        let (_, jacobian) = model.respond_with_jacobian(&platform, &base).unwrap();
+        let mut exact: Vec<[f64; KNOWNS]> = Vec::new();
+        exact.extend_from_slice(&jacobian.platform_acceleration);
+        exact.extend_from_slice(&jacobian.platform_wrench);
+        exact.extend_from_slice(&jacobian.base_load);
+        exact.extend_from_slice(&jacobian.relative_pose);
+        exact.extend_from_slice(&jacobian.leg_angles);
+        exact.push(jacobian.elastic_energy);
+
+        let steps = [
+            1e-7, 1e-7, 1e-6, 1e-5, 1e-5, 1e-4, 1e-7, 1e-7, 1e-6, 1e-5, 1e-5, 1e-4,
+        ];
+        let mut numeric = vec![[0.0; KNOWNS]; exact.len()];
+        for k in 0..KNOWNS {
+            let (mut plus, mut minus) = (z, z);
+            plus[k] += steps[k];
+            minus[k] -= steps[k];
+            let (vp, vm) = (
+                jacobian_values(&model, &plus),
+                jacobian_values(&model, &minus),
+            );
+            for (row, (p, m)) in numeric.iter_mut().zip(vp.iter().zip(&vm)) {
+                row[k] = (p - m) / (2.0 * steps[k]);
+            }
+        }
+        for (i, (e, n)) in exact.iter().zip(&numeric).enumerate() {
+            for k in 0..KNOWNS {
+                // Scale: the row's largest entry weighted by the step, so
+                // that every column is compared at its own magnitude.
+                let scale = (0..KNOWNS)
+                    .map(|j| (n[j] * steps[j]).abs())
+                    .fold(0.0, f64::max)
+                    / steps[k];
+                let error = (e[k] - n[k]).abs() / scale.max(1e-300);
+                worst = worst.max(error);
+                assert!(
+                    error < 1e-5,
+                    "value {i}, known {k}: exact {:.10e}, central difference {:.10e} (relative {error:.2e})",
+                    e[k],
+                    n[k]
+                );
+            }
+        }
+    }
+    eprintln!("largest scaled difference exact vs central differences: {worst:.2e}");
+}

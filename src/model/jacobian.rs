@@ -1,0 +1,200 @@
+//! Exact first derivatives of the equations of motion (`MODEL.md` §5-§6)
+//! with respect to the platform state and the base motion, for integrators
+//! that solve implicit systems (Model Exchange importers such as CVode).
+//!
+//! The knowns are `z = (X, Y, T, VX, VY, W, xs, ys, ts, vxs, vys, ws)`: the
+//! absolute platform pose and velocity, then the base pose and velocity.
+//! Everything follows from the leg-angle gradients and Hessians by the chain
+//! rule: `dQ/dq = -K(q) - d(C(q) q̇)/dq` with
+//! `d(C q̇)_a/dq_b = Σ c_j (H_j[a][b] (g_j·q̇) + g_j[a] (H_j q̇)[b])`,
+//! `dQ/dq̇ = -C(q)`, and the rotation of `Q` into the inertial frame.
+
+use super::isolator::{BaseMotion, Isolator, PlatformState, Response};
+use super::kinematics::{PitchTrig, RangeError};
+
+/// Number of knowns.
+pub const KNOWNS: usize = 12;
+
+/// A 3 x 12 block of derivatives: `row[i][k] = d value_i / d z_k`.
+pub type Rows = [[f64; KNOWNS]; 3];
+
+/// Derivatives of the response with respect to the knowns `z`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResponseJacobian {
+    /// `d q / d z` (relative pose in the base frame).
+    pub relative_pose: Rows,
+    /// `d (Fx, Fy, Q3) / d z` (the wrench on the platform, inertial frame).
+    pub platform_wrench: Rows,
+    /// `d (AX, AY, alpha) / d z`.
+    pub platform_acceleration: Rows,
+    /// `d base_load / d z`.
+    pub base_load: Rows,
+    /// `d angle / d z` for the 12 hinge angles (leg-major, `alpha, beta, gamma`).
+    pub leg_angles: [[f64; KNOWNS]; 12],
+    /// `d V / d z` of the elastic energy.
+    pub elastic_energy: [f64; KNOWNS],
+}
+
+/// Positions of the knowns in `z`.
+pub mod known {
+    /// Platform pose `X, Y, T`.
+    pub const PLATFORM_POSE: usize = 0;
+    /// Platform velocity `VX, VY, W`.
+    pub const PLATFORM_VELOCITY: usize = 3;
+    /// Base pose `xs, ys, ts`.
+    pub const BASE_POSE: usize = 6;
+    /// Base velocity `vxs, vys, ws`.
+    pub const BASE_VELOCITY: usize = 9;
+}
+
+impl Isolator {
+    /// The response ([`Isolator::respond`]) and its exact Jacobian with
+    /// respect to platform state and base motion.
+    pub fn respond_with_jacobian(
+        &self,
+        platform: &PlatformState,
+        base: &BaseMotion,
+    ) -> Result<(Response, ResponseJacobian), RangeError> {
+        use known::*;
+        let response = self.respond(platform, base)?;
+        let parameters = &self.parameters;
+        let height = self.mechanism.height;
+        let q = response.relative_pose;
+        let q_dot = response.relative_velocity;
+        let (s, c) = base.pose[2].sin_cos();
+        let dx = platform.pose[0] - base.pose[0];
+        let dy = height + platform.pose[1] - base.pose[1];
+        let dvx = platform.velocity[0] - base.velocity[0];
+        let dvy = platform.velocity[1] - base.velocity[1];
+        let ws = base.velocity[2];
+
+        // dq/dz.
+        let mut dq: Rows = [[0.0; KNOWNS]; 3];
+        dq[0][PLATFORM_POSE] = c;
+        dq[0][PLATFORM_POSE + 1] = s;
+        dq[0][BASE_POSE] = -c;
+        dq[0][BASE_POSE + 1] = -s;
+        dq[0][BASE_POSE + 2] = -s * dx + c * dy;
+        dq[1][PLATFORM_POSE] = -s;
+        dq[1][PLATFORM_POSE + 1] = c;
+        dq[1][BASE_POSE] = s;
+        dq[1][BASE_POSE + 1] = -c;
+        dq[1][BASE_POSE + 2] = -c * dx - s * dy;
+        dq[2][PLATFORM_POSE + 2] = 1.0;
+        dq[2][BASE_POSE + 2] = -1.0;
+
+        // dq̇/dz.
+        let mut dq_dot: Rows = [[0.0; KNOWNS]; 3];
+        for k in 0..KNOWNS {
+            dq_dot[0][k] = ws * dq[1][k];
+            dq_dot[1][k] = -ws * dq[0][k];
+        }
+        dq_dot[0][PLATFORM_VELOCITY] += c;
+        dq_dot[0][PLATFORM_VELOCITY + 1] += s;
+        dq_dot[0][BASE_VELOCITY] -= c;
+        dq_dot[0][BASE_VELOCITY + 1] -= s;
+        dq_dot[0][BASE_VELOCITY + 2] += q[1] + height;
+        dq_dot[0][BASE_POSE + 2] += -s * dvx + c * dvy;
+        dq_dot[1][PLATFORM_VELOCITY] += -s;
+        dq_dot[1][PLATFORM_VELOCITY + 1] += c;
+        dq_dot[1][BASE_VELOCITY] += s;
+        dq_dot[1][BASE_VELOCITY + 1] -= c;
+        dq_dot[1][BASE_VELOCITY + 2] += -q[0];
+        dq_dot[1][BASE_POSE + 2] += -c * dvx - s * dvy;
+        dq_dot[2][PLATFORM_VELOCITY + 2] = 1.0;
+        dq_dot[2][BASE_VELOCITY + 2] = -1.0;
+
+        // dQ/dq and dQ/dq̇ in the base frame.
+        let trig = PitchTrig::new(q[2]);
+        let stiffness = &parameters.hinge_stiffness;
+        let damping = &parameters.hinge_damping;
+        let rest = &self.mechanism.rest_angles;
+        let mut force_q = [[0.0; 3]; 3];
+        let mut force_q_dot = [[0.0; 3]; 3];
+        let mut angle_q = [[0.0; 3]; 12];
+        for index in 0..4 {
+            let (leg, hessians) = self.mechanism.leg_angles_with_hessians(index, q, trig)?;
+            for hinge in 0..3 {
+                let g = &leg.gradient[hinge];
+                let h = &hessians[hinge];
+                angle_q[3 * index + hinge] = *g;
+                let deflection = leg.angles[hinge] - rest[hinge];
+                let rate = g[0] * q_dot[0] + g[1] * q_dot[1] + g[2] * q_dot[2];
+                let mut h_q_dot = [0.0; 3];
+                for (b, value) in h_q_dot.iter_mut().enumerate() {
+                    *value = h[0][b] * q_dot[0] + h[1][b] * q_dot[1] + h[2][b] * q_dot[2];
+                }
+                for a in 0..3 {
+                    for b in 0..3 {
+                        force_q[a][b] -= stiffness[hinge] * (g[a] * g[b] + deflection * h[a][b])
+                            + damping[hinge] * (h[a][b] * rate + g[a] * h_q_dot[b]);
+                        force_q_dot[a][b] -= damping[hinge] * g[a] * g[b];
+                    }
+                }
+            }
+        }
+        for (axis, value) in parameters.generalised_damping.iter().enumerate() {
+            force_q_dot[axis][axis] -= value;
+        }
+        let mut d_force: Rows = [[0.0; KNOWNS]; 3];
+        for a in 0..3 {
+            for k in 0..KNOWNS {
+                let mut sum = 0.0;
+                for b in 0..3 {
+                    sum += force_q[a][b] * dq[b][k] + force_q_dot[a][b] * dq_dot[b][k];
+                }
+                d_force[a][k] = sum;
+            }
+        }
+
+        // Into the inertial frame: F = R(ts) (Q1, Q2), torque Q3.
+        let [fx, fy, _] = response.platform_wrench;
+        let mut wrench: Rows = [[0.0; KNOWNS]; 3];
+        for k in 0..KNOWNS {
+            wrench[0][k] = c * d_force[0][k] - s * d_force[1][k];
+            wrench[1][k] = s * d_force[0][k] + c * d_force[1][k];
+            wrench[2][k] = d_force[2][k];
+        }
+        wrench[0][BASE_POSE + 2] -= fy;
+        wrench[1][BASE_POSE + 2] += fx;
+
+        let mut acceleration: Rows = [[0.0; KNOWNS]; 3];
+        let mut base_load: Rows = [[0.0; KNOWNS]; 3];
+        for k in 0..KNOWNS {
+            acceleration[0][k] = wrench[0][k] / parameters.mass;
+            acceleration[1][k] = wrench[1][k] / parameters.mass;
+            acceleration[2][k] = wrench[2][k] / parameters.inertia;
+            base_load[0][k] = -wrench[0][k];
+            base_load[1][k] = -wrench[1][k];
+            // Moment about the base point: Q3 + lx Fy - ly Fx.
+            base_load[2][k] = -(wrench[2][k] + dx * wrench[1][k] - dy * wrench[0][k]);
+        }
+        base_load[2][PLATFORM_POSE] -= fy;
+        base_load[2][BASE_POSE] += fy;
+        base_load[2][PLATFORM_POSE + 1] += fx;
+        base_load[2][BASE_POSE + 1] -= fx;
+
+        let mut leg_angles = [[0.0; KNOWNS]; 12];
+        for (row, g) in leg_angles.iter_mut().zip(&angle_q) {
+            for (k, value) in row.iter_mut().enumerate() {
+                *value = g[0] * dq[0][k] + g[1] * dq[1][k] + g[2] * dq[2][k];
+            }
+        }
+        let gradient = &response.elastic.gradient;
+        let mut elastic_energy = [0.0; KNOWNS];
+        for (k, value) in elastic_energy.iter_mut().enumerate() {
+            *value = gradient[0] * dq[0][k] + gradient[1] * dq[1][k] + gradient[2] * dq[2][k];
+        }
+        Ok((
+            response,
+            ResponseJacobian {
+                relative_pose: dq,
+                platform_wrench: wrench,
+                platform_acceleration: acceleration,
+                base_load,
+                leg_angles,
+                elastic_energy,
+            },
+        ))
+    }
+}
