@@ -1,4 +1,5 @@
-//! The FMI 2.0 Co-Simulation C API: a thin translation onto [`Instance`].
+//! The FMI 2.0 Model Exchange and Co-Simulation C API: a thin translation
+//! onto [`Instance`].
 //!
 //! Every export runs inside [`with_component`] (pointer check, mode check,
 //! panic guard) and checks each array pointer before use. The allowed modes
@@ -10,7 +11,6 @@ use crate::ffi::{
     self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component,
 };
 use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
-use crate::logging::MODEL_IDENTIFIER;
 use std::ffi::{c_char, c_int, c_void, CString};
 
 type Fmi2Status = c_int;
@@ -21,6 +21,7 @@ type Fmi2ValueReference = u32;
 
 const FMI2_TRUE: Fmi2Boolean = 1;
 const FMI2_FALSE: Fmi2Boolean = 0;
+const FMI2_MODEL_EXCHANGE: c_int = 0;
 const FMI2_CO_SIMULATION: c_int = 1;
 
 /// `fmi2CallbackLogger`: variadic, the message is a printf format.
@@ -82,13 +83,14 @@ fn to_c(status: Status) -> Fmi2Status {
 }
 
 use Mode::{
-    Error as Err_, InitializationMode as Init, Instantiated as Inst, StepFailed as Fail,
-    StepMode as Cmpl, Terminated as Term,
+    ContinuousTimeMode as Cont, Error as Err_, EventMode as Evt, InitializationMode as Init,
+    Instantiated as Inst, StepFailed as Fail, StepMode as Cmpl, Terminated as Term,
 };
 
-const ANY: ModeSet = ModeSet::of(&[Inst, Init, Cmpl, Fail, Term, Err_]);
-const GETTERS: ModeSet = ModeSet::of(&[Init, Cmpl, Fail, Term, Err_]);
-const SETTERS: ModeSet = ModeSet::of(&[Inst, Init, Cmpl]);
+const ANY: ModeSet = ModeSet::of(&[Inst, Init, Cmpl, Fail, Term, Err_, Evt, Cont]);
+const GETTERS: ModeSet = ModeSet::of(&[Init, Cmpl, Fail, Term, Err_, Evt, Cont]);
+/// The instance checks each variable's own rule (FMI 2.0 §4.2.4, §3.2.3).
+const SETTERS: ModeSet = ModeSet::of(&[Inst, Init, Cmpl, Evt, Cont]);
 const STATUS_GETTERS: ModeSet = ModeSet::of(&[Cmpl, Fail, Term]);
 const OUTPUT_DERIVATIVES: ModeSet = ModeSet::of(&[Cmpl, Fail, Term, Err_]);
 
@@ -168,9 +170,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             report("instanceName is null");
             return std::ptr::null_mut();
         };
-        if fmu_type != FMI2_CO_SIMULATION {
+        if fmu_type != FMI2_CO_SIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
             report(&format!(
-                "{MODEL_IDENTIFIER} supports Co-Simulation only (fmuType = {fmu_type}, expected fmi2CoSimulation = 1)"
+                "fmuType = {fmu_type} is neither fmi2ModelExchange = 0 nor fmi2CoSimulation = 1"
             ));
             return std::ptr::null_mut();
         }
@@ -191,7 +193,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 instance_name: sink_name.clone(),
             }) as Box<dyn LogSink>
         });
-        let instance = Instance::new(&name, sink, logging_on != FMI2_FALSE, true);
+        let mut instance = Instance::new(&name, sink, logging_on != FMI2_FALSE, true);
+        if fmu_type == FMI2_MODEL_EXCHANGE {
+            instance = instance.for_model_exchange();
+        }
         Component::into_handle(Api::Fmi2, instance)
     })
 }
@@ -295,7 +300,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
         call(
             c,
             "fmi2Terminate",
-            ModeSet::of(&[Cmpl, Fail]),
+            ModeSet::of(&[Cmpl, Fail, Evt, Cont]),
             |component| component.instance.terminate(),
         )
     }
@@ -612,21 +617,38 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
-    _vu: *const Fmi2ValueReference,
-    _nu: usize,
-    _vk: *const Fmi2ValueReference,
-    _nk: usize,
-    _dvk: *const f64,
-    _dvu: *mut f64,
+    v_unknown_ref: *const Fmi2ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const Fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const f64,
+    dv_unknown: *mut f64,
 ) -> Fmi2Status {
-    // SAFETY: checked by `call`.
-    unsafe {
-        call(c, "fmi2GetDirectionalDerivative", GETTERS, |component| {
-            component.instance.fail(
-                "directional derivatives are not provided (providesDirectionalDerivative = false)",
-            )
-        })
-    }
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        // SAFETY: array lengths per the standard; null/misalignment checked.
+        let (Some(unknowns), Some(knowns), Some(seed), Some(out)) = (
+            unsafe { slice(v_unknown_ref, n_unknown) },
+            unsafe { slice(v_known_ref, n_known) },
+            unsafe { slice(dv_known, n_known) },
+            unsafe { slice_mut(dv_unknown, n_unknown) },
+        ) else {
+            return bad_pointer(instance, "vUnknown_ref, vKnown_ref, dvKnown or dvUnknown");
+        };
+        match instance.partial_derivatives(unknowns, knowns) {
+            Ok(matrix) => {
+                for (i, slot) in out.iter_mut().enumerate() {
+                    let row = &matrix[i * knowns.len()..(i + 1) * knowns.len()];
+                    *slot = row.iter().zip(seed).map(|(a, b)| a * b).sum();
+                }
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    };
+    let allowed = ModeSet::of(&[Init, Cmpl, Fail, Evt, Cont, Term, Err_]);
+    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
+    unsafe { call(c, "fmi2GetDirectionalDerivative", allowed, body) }
 }
 
 /// # Safety
@@ -843,35 +865,239 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     }
 }
 
-/// Model Exchange functions: exported because the standard asks every FMU to
-/// export all of them; this FMU is Co-Simulation only, so each is an error.
-macro_rules! model_exchange_stubs {
-    ($($name:ident($($arg:ident: $ty:ty),*);)*) => {$(
-        /// Model Exchange is not supported: logs and returns fmi2Error.
-        ///
-        /// # Safety
-        /// `c` null or from `fmi2Instantiate`.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(c: Fmi2Component, $(_: $ty),*) -> Fmi2Status {
-            // SAFETY: checked by `call`.
-            unsafe {
-                call(c, stringify!($name), ANY, |component| {
-                    component.instance.fail("Model Exchange is not supported by this FMU (Co-Simulation only)")
-                })
-            }
-        }
-    )*};
+/// `fmi2EventInfo`.
+#[repr(C)]
+pub struct Fmi2EventInfo {
+    new_discrete_states_needed: Fmi2Boolean,
+    terminate_simulation: Fmi2Boolean,
+    nominals_of_continuous_states_changed: Fmi2Boolean,
+    values_of_continuous_states_changed: Fmi2Boolean,
+    next_event_time_defined: Fmi2Boolean,
+    next_event_time: f64,
 }
 
-model_exchange_stubs! {
-    fmi2EnterEventMode();
-    fmi2NewDiscreteStates(event_info: *mut c_void);
-    fmi2EnterContinuousTimeMode();
-    fmi2CompletedIntegratorStep(no_set: Fmi2Boolean, enter_event_mode: *mut Fmi2Boolean, terminate: *mut Fmi2Boolean);
-    fmi2SetTime(time: f64);
-    fmi2SetContinuousStates(x: *const f64, nx: usize);
-    fmi2GetDerivatives(derivatives: *mut f64, nx: usize);
-    fmi2GetEventIndicators(indicators: *mut f64, ni: usize);
-    fmi2GetContinuousStates(x: *mut f64, nx: usize);
-    fmi2GetNominalsOfContinuousStates(nominals: *mut f64, nx: usize);
+const MODEL_EXCHANGE_ONLY: &str =
+    "a Model Exchange function, but this instance was instantiated for Co-Simulation (fmuType = fmi2CoSimulation)";
+
+/// Runs a Model Exchange function: an instance instantiated for
+/// Co-Simulation gets an Error saying so, whatever its mode; otherwise the
+/// mode must be in `allowed`.
+///
+/// # Safety
+/// As for [`call`].
+unsafe fn call_model_exchange(
+    c: Fmi2Component,
+    function: &'static str,
+    allowed: ModeSet,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> Fmi2Status {
+    let checked = |component: &mut Component| {
+        if !component.instance.is_model_exchange() {
+            return component.instance.fail(MODEL_EXCHANGE_ONLY);
+        }
+        if let Err(status) = component.instance.check_mode(allowed) {
+            return status;
+        }
+        body(component)
+    };
+    // SAFETY: forwarded contract.
+    unsafe { call(c, function, ANY, checked) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi2EnterEventMode",
+            ModeSet::of(&[Evt, Cont]),
+            |component| component.instance.enter_event_mode(),
+        )
+    }
+}
+
+/// No discrete states and no time events: every flag is false.
+///
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: Fmi2Component,
+    event_info: *mut Fmi2EventInfo,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        if !writable(event_info) {
+            return bad_pointer(&mut component.instance, "fmi2EventInfo");
+        }
+        // SAFETY: checked non-null and aligned; the importer provides the struct.
+        unsafe {
+            event_info.write(Fmi2EventInfo {
+                new_discrete_states_needed: FMI2_FALSE,
+                terminate_simulation: FMI2_FALSE,
+                nominals_of_continuous_states_changed: FMI2_FALSE,
+                values_of_continuous_states_changed: FMI2_FALSE,
+                next_event_time_defined: FMI2_FALSE,
+                next_event_time: 0.0,
+            });
+        }
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; `event_info` is checked before use.
+    unsafe { call_model_exchange(c, "fmi2NewDiscreteStates", ModeSet::of(&[Evt]), body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi2EnterContinuousTimeMode",
+            ModeSet::of(&[Evt]),
+            |component| component.instance.enter_continuous_time_mode(),
+        )
+    }
+}
+
+/// No step events: never asks for Event Mode or termination.
+///
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: Fmi2Component,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+    enter_event_mode: *mut Fmi2Boolean,
+    terminate_simulation: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        if !(writable(enter_event_mode) && writable(terminate_simulation)) {
+            return bad_pointer(
+                &mut component.instance,
+                "enterEventMode or terminateSimulation",
+            );
+        }
+        // SAFETY: both checked non-null and aligned.
+        unsafe {
+            enter_event_mode.write(FMI2_FALSE);
+            terminate_simulation.write(FMI2_FALSE);
+        }
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; the pointers are checked before use.
+    unsafe { call_model_exchange(c, "fmi2CompletedIntegratorStep", ModeSet::of(&[Cont]), body) }
+}
+
+/// # Safety
+/// `c` null or from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: f64) -> Fmi2Status {
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(c, "fmi2SetTime", ModeSet::of(&[Evt, Cont]), |component| {
+            component.instance.set_time(time)
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: Fmi2Component,
+    x: *const f64,
+    nx: usize,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `nx` elements per the standard; null/misalignment checked.
+        let Some(states) = (unsafe { slice(x, nx) }) else {
+            return bad_pointer(&mut component.instance, "x");
+        };
+        component.instance.set_continuous_states(states)
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; `x` is checked before use.
+    unsafe { call_model_exchange(c, "fmi2SetContinuousStates", ModeSet::of(&[Cont]), body) }
+}
+
+/// Readers of the continuous-state vectors share their modes.
+const STATE_READERS: ModeSet = ModeSet::of(&[Init, Evt, Cont, Term, Err_]);
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: Fmi2Component,
+    derivatives: *mut f64,
+    nx: usize,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `nx` elements per the standard; null/misalignment checked.
+        let Some(out) = (unsafe { slice_mut(derivatives, nx) }) else {
+            return bad_pointer(&mut component.instance, "derivatives");
+        };
+        component.instance.get_derivatives(out)
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; `derivatives` is checked before use.
+    unsafe { call_model_exchange(c, "fmi2GetDerivatives", STATE_READERS, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: Fmi2Component,
+    _event_indicators: *mut f64,
+    ni: usize,
+) -> Fmi2Status {
+    // No indicators: the array (possibly NULL for ni = 0) is never touched.
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(c, "fmi2GetEventIndicators", STATE_READERS, |component| {
+            component.instance.check_event_indicator_count(ni)
+        })
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: Fmi2Component,
+    x: *mut f64,
+    nx: usize,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `nx` elements per the standard; null/misalignment checked.
+        let Some(out) = (unsafe { slice_mut(x, nx) }) else {
+            return bad_pointer(&mut component.instance, "x");
+        };
+        component.instance.get_continuous_states(out)
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; `x` is checked before use.
+    unsafe { call_model_exchange(c, "fmi2GetContinuousStates", STATE_READERS, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 2.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: Fmi2Component,
+    x_nominal: *mut f64,
+    nx: usize,
+) -> Fmi2Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `nx` elements per the standard; null/misalignment checked.
+        let Some(out) = (unsafe { slice_mut(x_nominal, nx) }) else {
+            return bad_pointer(&mut component.instance, "x_nominal");
+        };
+        component.instance.get_nominals(out)
+    };
+    let allowed = ModeSet::of(&[Inst, Init, Evt, Cont, Term, Err_]);
+    // SAFETY: `c` is checked by `call_model_exchange`; `x_nominal` is checked before use.
+    unsafe { call_model_exchange(c, "fmi2GetNominalsOfContinuousStates", allowed, body) }
 }

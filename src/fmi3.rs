@@ -101,8 +101,8 @@ fn to_c(status: Status) -> Fmi3Status {
 }
 
 use Mode::{
-    Error as Err_, InitializationMode as Init, Instantiated as Inst, StepFailed as Fail,
-    StepMode as Step, Terminated as Term,
+    ContinuousTimeMode as Cont, Error as Err_, EventMode as Evt, InitializationMode as Init,
+    Instantiated as Inst, StepFailed as Fail, StepMode as Step, Terminated as Term,
 };
 
 // `StepFailed` never arises through this API (discarded steps roll back); it
@@ -112,9 +112,9 @@ use Mode::{
 /// Reset, SetDebugLogging and the FMU-state functions.
 const ANY: ModeSet = ModeSet::ANY;
 /// fmi3Get*: start values in Instantiated, debugging values after an error.
-const GETTERS: ModeSet = ModeSet::of(&[Inst, Init, Step, Fail, Term, Err_]);
+const GETTERS: ModeSet = ModeSet::of(&[Inst, Init, Step, Fail, Term, Err_, Evt, Cont]);
 /// fmi3Set*: the instance enforces the per-variable rules.
-const SETTERS: ModeSet = ModeSet::of(&[Inst, Init, Step]);
+const SETTERS: ModeSet = ModeSet::of(&[Inst, Init, Step, Evt, Cont]);
 const OUTPUT_DERIVATIVES: ModeSet = ModeSet::of(&[Step, Fail, Term, Err_]);
 const STEP: ModeSet = ModeSet::of(&[Step]);
 
@@ -242,29 +242,52 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     })
 }
 
-/// Model Exchange is not supported: logs (if logging is on) and returns NULL.
-///
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-    _instance_name: Fmi3String,
-    _instantiation_token: Fmi3String,
+    instance_name: Fmi3String,
+    instantiation_token: Fmi3String,
     _resource_path: Fmi3String,
     _visible: Fmi3Boolean,
     logging_on: Fmi3Boolean,
     instance_environment: Fmi3InstanceEnvironment,
     log_message: Option<Fmi3LogMessageCallback>,
 ) -> Fmi3Instance {
-    ffi::guard(std::ptr::null_mut(), || {
+    let report = |message: &str| {
         report_instantiation_error(
             log_message,
             instance_environment,
             logging_on,
             "fmi3InstantiateModelExchange",
-            &format!("{MODEL_IDENTIFIER} supports Co-Simulation only (no <ModelExchange> element)"),
-        );
-        std::ptr::null_mut()
+            message,
+        )
+    };
+    ffi::guard_reporting(std::ptr::null_mut(), report, || {
+        // SAFETY: a NUL-terminated string or null, per the standard.
+        let Some(name) = (unsafe { string(instance_name) }).map(|s| s.into_owned()) else {
+            report("instanceName is null");
+            return std::ptr::null_mut();
+        };
+        // SAFETY: a NUL-terminated string or null, per the standard.
+        let token = unsafe { string(instantiation_token) };
+        let expected = crate::variables::instantiation_token();
+        if token.as_deref() != Some(expected) {
+            report(&format!(
+                "instantiationToken {} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds",
+                token.as_deref().unwrap_or("(null)")
+            ));
+            return std::ptr::null_mut();
+        }
+        let sink = log_message.map(|logger| {
+            Box::new(Fmi3Sink {
+                logger,
+                environment: instance_environment,
+            }) as Box<dyn LogSink>
+        });
+        // always_log_problems = false: with loggingOn = false FMI 3.0 forbids calling logMessage.
+        let instance = Instance::new(&name, sink, logging_on, false).for_model_exchange();
+        Component::into_handle(Api::Fmi3, instance)
     })
 }
 
@@ -402,9 +425,12 @@ pub unsafe extern "C" fn fmi3EnterStepMode(c: Fmi3Instance) -> Fmi3Status {
 pub unsafe extern "C" fn fmi3Terminate(c: Fmi3Instance) -> Fmi3Status {
     // SAFETY: checked by `call`.
     unsafe {
-        call(c, "fmi3Terminate", STEP, |component| {
-            component.instance.terminate()
-        })
+        call(
+            c,
+            "fmi3Terminate",
+            ModeSet::of(&[Step, Evt, Cont]),
+            |component| component.instance.terminate(),
+        )
     }
 }
 
@@ -924,7 +950,6 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 const NO_EVENT_MODE: &str =
     "not available: this FMU has no Event Mode (hasEventMode = false, eventModeUsed must be false)";
 const NO_CLOCKS: &str = "not available: this FMU has no Clocks";
-const CO_SIMULATION_ONLY: &str = "Model Exchange is not supported by this FMU (Co-Simulation only)";
 
 /// Functions for capabilities or interface types this FMU does not have:
 /// exported because FMI 3.0 §2.5 asks every FMU to export all of them; each
@@ -960,28 +985,6 @@ unsupported! {
         n_dependencies: usize
     ) =>
         "not available: providesPerElementDependencies = false (the dependencies are in <ModelStructure>)";
-    fmi3GetDirectionalDerivative(
-        unknowns: *const Fmi3ValueReference,
-        n_unknowns: usize,
-        knowns: *const Fmi3ValueReference,
-        n_knowns: usize,
-        seed: *const Fmi3Float64,
-        n_seed: usize,
-        sensitivity: *mut Fmi3Float64,
-        n_sensitivity: usize
-    ) =>
-        "directional derivatives are not provided (providesDirectionalDerivatives = false)";
-    fmi3GetAdjointDerivative(
-        unknowns: *const Fmi3ValueReference,
-        n_unknowns: usize,
-        knowns: *const Fmi3ValueReference,
-        n_knowns: usize,
-        seed: *const Fmi3Float64,
-        n_seed: usize,
-        sensitivity: *mut Fmi3Float64,
-        n_sensitivity: usize
-    ) =>
-        "adjoint derivatives are not provided (providesAdjointDerivatives = false)";
     fmi3GetIntervalDecimal(
         value_references: *const Fmi3ValueReference,
         n_value_references: usize,
@@ -1029,34 +1032,483 @@ unsupported! {
         resolutions: *const u64
     ) => NO_CLOCKS;
     fmi3EvaluateDiscreteStates() => NO_EVENT_MODE;
-    fmi3UpdateDiscreteStates(
-        discrete_states_need_update: *mut Fmi3Boolean,
-        terminate_simulation: *mut Fmi3Boolean,
-        nominals_of_continuous_states_changed: *mut Fmi3Boolean,
-        values_of_continuous_states_changed: *mut Fmi3Boolean,
-        next_event_time_defined: *mut Fmi3Boolean,
-        next_event_time: *mut Fmi3Float64
-    ) => NO_EVENT_MODE;
-    fmi3EnterEventMode() => NO_EVENT_MODE;
-    fmi3EnterContinuousTimeMode() => CO_SIMULATION_ONLY;
-    fmi3CompletedIntegratorStep(
-        no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
-        enter_event_mode: *mut Fmi3Boolean,
-        terminate_simulation: *mut Fmi3Boolean
-    ) => CO_SIMULATION_ONLY;
-    fmi3SetTime(time: Fmi3Float64) => CO_SIMULATION_ONLY;
-    fmi3SetContinuousStates(continuous_states: *const Fmi3Float64, n_continuous_states: usize) =>
-        CO_SIMULATION_ONLY;
-    fmi3GetContinuousStateDerivatives(derivatives: *mut Fmi3Float64, n_continuous_states: usize) =>
-        CO_SIMULATION_ONLY;
-    fmi3GetEventIndicators(event_indicators: *mut Fmi3Float64, n_event_indicators: usize) =>
-        CO_SIMULATION_ONLY;
-    fmi3GetContinuousStates(continuous_states: *mut Fmi3Float64, n_continuous_states: usize) =>
-        CO_SIMULATION_ONLY;
-    fmi3GetNominalsOfContinuousStates(nominals: *mut Fmi3Float64, n_continuous_states: usize) =>
-        CO_SIMULATION_ONLY;
-    fmi3GetNumberOfEventIndicators(n_event_indicators: *mut usize) => CO_SIMULATION_ONLY;
-    fmi3GetNumberOfContinuousStates(n_continuous_states: *mut usize) => CO_SIMULATION_ONLY;
     fmi3ActivateModelPartition(clock_reference: Fmi3ValueReference, activation_time: Fmi3Float64) =>
-        "Scheduled Execution is not supported by this FMU (Co-Simulation only)";
+        "Scheduled Execution is not supported by this FMU (Model Exchange and Co-Simulation only)";
+}
+
+const MODEL_EXCHANGE_ONLY: &str =
+    "a Model Exchange function, but this instance was instantiated with fmi3InstantiateCoSimulation";
+
+/// Runs a Model Exchange function: a Co-Simulation instance gets an Error
+/// with `co_simulation_reason`, whatever its mode; otherwise the mode must be
+/// in `allowed`.
+///
+/// # Safety
+/// As for [`call`].
+unsafe fn call_model_exchange(
+    c: Fmi3Instance,
+    function: &'static str,
+    allowed: ModeSet,
+    co_simulation_reason: &'static str,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> Fmi3Status {
+    let checked = |component: &mut Component| {
+        if !component.instance.is_model_exchange() {
+            return component.instance.fail(co_simulation_reason);
+        }
+        if let Err(status) = component.instance.check_mode(allowed) {
+            return status;
+        }
+        body(component)
+    };
+    // SAFETY: forwarded contract.
+    unsafe { call(c, function, ANY, checked) }
+}
+
+/// Readers of the continuous-state vectors share their modes.
+const STATE_READERS: ModeSet = ModeSet::of(&[Init, Evt, Cont, Term, Err_]);
+
+/// # Safety
+/// `c` null or from an instantiate function.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterEventMode(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3EnterEventMode",
+            ModeSet::of(&[Evt, Cont]),
+            NO_EVENT_MODE,
+            |component| component.instance.enter_event_mode(),
+        )
+    }
+}
+
+/// No discrete states and no time events: every flag is false.
+///
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    c: Fmi3Instance,
+    discrete_states_need_update: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+    nominals_of_continuous_states_changed: *mut Fmi3Boolean,
+    values_of_continuous_states_changed: *mut Fmi3Boolean,
+    next_event_time_defined: *mut Fmi3Boolean,
+    next_event_time: *mut Fmi3Float64,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let flags = [
+            discrete_states_need_update,
+            terminate_simulation,
+            nominals_of_continuous_states_changed,
+            values_of_continuous_states_changed,
+            next_event_time_defined,
+        ];
+        if !(flags.iter().all(|&flag| writable(flag)) && writable(next_event_time)) {
+            return bad_pointer(&mut component.instance, "an output argument");
+        }
+        // SAFETY: every pointer checked non-null and aligned.
+        unsafe {
+            for flag in flags {
+                flag.write(false);
+            }
+            next_event_time.write(0.0);
+        }
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; the pointers are checked before use.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3UpdateDiscreteStates",
+            ModeSet::of(&[Evt]),
+            NO_EVENT_MODE,
+            body,
+        )
+    }
+}
+
+/// # Safety
+/// `c` null or from an instantiate function.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3EnterContinuousTimeMode",
+            ModeSet::of(&[Evt]),
+            MODEL_EXCHANGE_ONLY,
+            |component| component.instance.enter_continuous_time_mode(),
+        )
+    }
+}
+
+/// No step events: never asks for Event Mode or termination.
+///
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    c: Fmi3Instance,
+    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+    enter_event_mode: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        if !(writable(enter_event_mode) && writable(terminate_simulation)) {
+            return bad_pointer(
+                &mut component.instance,
+                "enterEventMode or terminateSimulation",
+            );
+        }
+        // SAFETY: both checked non-null and aligned.
+        unsafe {
+            enter_event_mode.write(false);
+            terminate_simulation.write(false);
+        }
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; the pointers are checked before use.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3CompletedIntegratorStep",
+            ModeSet::of(&[Cont]),
+            MODEL_EXCHANGE_ONLY,
+            body,
+        )
+    }
+}
+
+/// # Safety
+/// `c` null or from an instantiate function.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetTime(c: Fmi3Instance, time: Fmi3Float64) -> Fmi3Status {
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3SetTime",
+            ModeSet::of(&[Evt, Cont]),
+            MODEL_EXCHANGE_ONLY,
+            |component| component.instance.set_time(time),
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    c: Fmi3Instance,
+    continuous_states: *const Fmi3Float64,
+    n_continuous_states: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
+        let Some(states) = (unsafe { slice(continuous_states, n_continuous_states) }) else {
+            return bad_pointer(&mut component.instance, "continuousStates");
+        };
+        component.instance.set_continuous_states(states)
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3SetContinuousStates",
+            ModeSet::of(&[Cont]),
+            MODEL_EXCHANGE_ONLY,
+            body,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    c: Fmi3Instance,
+    derivatives: *mut Fmi3Float64,
+    n_continuous_states: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
+        let Some(out) = (unsafe { slice_mut(derivatives, n_continuous_states) }) else {
+            return bad_pointer(&mut component.instance, "derivatives");
+        };
+        component.instance.get_derivatives(out)
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3GetContinuousStateDerivatives",
+            STATE_READERS,
+            MODEL_EXCHANGE_ONLY,
+            body,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    c: Fmi3Instance,
+    _event_indicators: *mut Fmi3Float64,
+    n_event_indicators: usize,
+) -> Fmi3Status {
+    // No indicators: the array (possibly NULL for n = 0) is never touched.
+    // SAFETY: checked by `call_model_exchange`.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3GetEventIndicators",
+            STATE_READERS,
+            MODEL_EXCHANGE_ONLY,
+            |component| {
+                component
+                    .instance
+                    .check_event_indicator_count(n_event_indicators)
+            },
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    c: Fmi3Instance,
+    continuous_states: *mut Fmi3Float64,
+    n_continuous_states: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
+        let Some(out) = (unsafe { slice_mut(continuous_states, n_continuous_states) }) else {
+            return bad_pointer(&mut component.instance, "continuousStates");
+        };
+        component.instance.get_continuous_states(out)
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3GetContinuousStates",
+            STATE_READERS,
+            MODEL_EXCHANGE_ONLY,
+            body,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    c: Fmi3Instance,
+    nominals: *mut Fmi3Float64,
+    n_continuous_states: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
+        let Some(out) = (unsafe { slice_mut(nominals, n_continuous_states) }) else {
+            return bad_pointer(&mut component.instance, "nominals");
+        };
+        component.instance.get_nominals(out)
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
+    unsafe {
+        call_model_exchange(
+            c,
+            "fmi3GetNominalsOfContinuousStates",
+            ModeSet::of(&[Inst, Init, Evt, Cont, Term, Err_]),
+            MODEL_EXCHANGE_ONLY,
+            body,
+        )
+    }
+}
+
+/// Writes a count after checking the pointer.
+///
+/// # Safety
+/// `c` null or from an instantiate function; `n` writable or null (checked).
+unsafe fn get_count(
+    c: Fmi3Instance,
+    function: &'static str,
+    n: *mut usize,
+    count: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        if !writable(n) {
+            return bad_pointer(&mut component.instance, "the count");
+        }
+        // SAFETY: checked non-null and aligned.
+        unsafe { n.write(count) };
+        Status::Ok
+    };
+    // SAFETY: `c` is checked by `call_model_exchange`; `n` is checked before use.
+    unsafe { call_model_exchange(c, function, ANY, MODEL_EXCHANGE_ONLY, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    c: Fmi3Instance,
+    n_event_indicators: *mut usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe { get_count(c, "fmi3GetNumberOfEventIndicators", n_event_indicators, 0) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    c: Fmi3Instance,
+    n_continuous_states: *mut usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        get_count(
+            c,
+            "fmi3GetNumberOfContinuousStates",
+            n_continuous_states,
+            crate::instance::CONTINUOUS_STATES,
+        )
+    }
+}
+
+/// Shared body of the directional (`adjoint = false`) and adjoint
+/// derivatives: `sensitivity = J seed` or `sensitivity = J^T seed`.
+///
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies for these functions.
+#[allow(clippy::too_many_arguments)]
+unsafe fn derivatives(
+    c: Fmi3Instance,
+    function: &'static str,
+    adjoint: bool,
+    unknowns: *const Fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const Fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const Fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut Fmi3Float64,
+    n_sensitivity: usize,
+) -> Fmi3Status {
+    let body = |component: &mut Component| {
+        let instance = &mut component.instance;
+        let (seed_len, sensitivity_len) = if adjoint {
+            (n_unknowns, n_knowns)
+        } else {
+            (n_knowns, n_unknowns)
+        };
+        if n_seed != seed_len || n_sensitivity != sensitivity_len {
+            return instance.fail(&format!(
+                "nSeed = {n_seed} and nSensitivity = {n_sensitivity} must be {seed_len} and {sensitivity_len} \
+                 (all variables are scalars)"
+            ));
+        }
+        // SAFETY: array lengths per the standard; null/misalignment checked.
+        let (Some(unknowns), Some(knowns), Some(seed), Some(out)) = (
+            unsafe { slice(unknowns, n_unknowns) },
+            unsafe { slice(knowns, n_knowns) },
+            unsafe { slice(seed, n_seed) },
+            unsafe { slice_mut(sensitivity, n_sensitivity) },
+        ) else {
+            return bad_pointer(instance, "unknowns, knowns, seed or sensitivity");
+        };
+        let matrix = match instance.partial_derivatives(unknowns, knowns) {
+            Ok(matrix) => matrix,
+            Err(status) => return status,
+        };
+        let columns = knowns.len();
+        for (index, slot) in out.iter_mut().enumerate() {
+            *slot = if adjoint {
+                (0..unknowns.len())
+                    .map(|row| matrix[row * columns + index] * seed[row])
+                    .sum()
+            } else {
+                (0..columns)
+                    .map(|column| matrix[index * columns + column] * seed[column])
+                    .sum()
+            };
+        }
+        Status::Ok
+    };
+    let allowed = ModeSet::of(&[Init, Step, Fail, Evt, Cont, Term, Err_]);
+    // SAFETY: `c` is checked by `call`; the other pointers are checked before use.
+    unsafe { call(c, function, allowed, body) }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    c: Fmi3Instance,
+    unknowns: *const Fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const Fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const Fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut Fmi3Float64,
+    n_sensitivity: usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        derivatives(
+            c,
+            "fmi3GetDirectionalDerivative",
+            false,
+            unknowns,
+            n_unknowns,
+            knowns,
+            n_knowns,
+            seed,
+            n_seed,
+            sensitivity,
+            n_sensitivity,
+        )
+    }
+}
+
+/// # Safety
+/// Pointers as the FMI 3.0 standard specifies.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    c: Fmi3Instance,
+    unknowns: *const Fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const Fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const Fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut Fmi3Float64,
+    n_sensitivity: usize,
+) -> Fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        derivatives(
+            c,
+            "fmi3GetAdjointDerivative",
+            true,
+            unknowns,
+            n_unknowns,
+            knowns,
+            n_knowns,
+            seed,
+            n_seed,
+            sensitivity,
+            n_sensitivity,
+        )
+    }
 }

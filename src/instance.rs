@@ -5,13 +5,15 @@
 use crate::excitation::Sweep;
 use crate::input::{InputDerivatives, VelocitySource};
 use crate::logging::LogCategory;
+use crate::model::{known, ResponseJacobian, KNOWNS};
 use crate::model::{Isolator, Parameters};
 use crate::simulation::{
     BaseInputs, BaseSettings, FailureKind, Simulation, Solver, StartCondition, STATE_SIZE,
 };
 use crate::solver::{DormandPrince45, Rk4};
 use crate::variables::{
-    by_vr, Causality, ValueType, Var, Variability, Variable, VARIABLES, VARIABLE_COUNT,
+    by_vr, derivative_output, is_state, Causality, ValueType, Var, Variability, Variable, STATES,
+    VARIABLES, VARIABLE_COUNT,
 };
 use serde::{Deserialize, Serialize};
 
@@ -46,6 +48,10 @@ pub enum Mode {
     Terminated,
     /// A call returned Error.
     Error,
+    /// Model Exchange: Event Mode (after initialization and at events).
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode (the importer integrates).
+    ContinuousTimeMode,
 }
 
 impl Mode {
@@ -174,7 +180,22 @@ pub struct Instance {
     enabled_categories: u32,
     /// The FMI function being executed, for messages.
     function: &'static str,
+    /// Instantiated for Model Exchange (the importer integrates) rather than Co-Simulation.
+    model_exchange: bool,
     core: Core,
+}
+
+/// Number of Model Exchange continuous states.
+pub const CONTINUOUS_STATES: usize = STATES.len();
+
+/// The running modes of Model Exchange.
+fn is_model_exchange_running(mode: Mode) -> bool {
+    matches!(mode, Mode::EventMode | Mode::ContinuousTimeMode)
+}
+
+/// Modes in which the simulation runs and parameters change it in place.
+fn is_running(mode: Mode) -> bool {
+    mode == Mode::StepMode || is_model_exchange_running(mode)
 }
 
 fn type_name(value_type: ValueType) -> &'static str {
@@ -232,8 +253,20 @@ impl Instance {
             always_log_problems,
             enabled_categories: if logging_on { u32::MAX } else { 0 },
             function: "",
+            model_exchange: false,
             core: Core::new(),
         }
+    }
+
+    /// The same instance, for Model Exchange.
+    pub fn for_model_exchange(mut self) -> Self {
+        self.model_exchange = true;
+        self
+    }
+
+    /// Whether it was instantiated for Model Exchange.
+    pub fn is_model_exchange(&self) -> bool {
+        self.model_exchange
     }
 
     /// Instance name given at instantiation.
@@ -367,7 +400,11 @@ impl Instance {
         if let Err(status) = self.ensure_simulation() {
             return status;
         }
-        self.core.mode = Mode::StepMode;
+        self.core.mode = if self.model_exchange {
+            Mode::EventMode
+        } else {
+            Mode::StepMode
+        };
         self.core.last_successful_time = self.core.start_time;
         if let Err(status) = self.ensure_outputs() {
             return status;
@@ -395,7 +432,13 @@ impl Instance {
     /// Terminates.
     pub fn terminate(&mut self) -> Status {
         self.core.mode = Mode::Terminated;
-        if let Some(simulation) = &self.core.simulation {
+        if self.model_exchange {
+            self.log(
+                Status::Ok,
+                LogCategory::Events,
+                &format!("terminated at t = {}", self.time()),
+            );
+        } else if let Some(simulation) = &self.core.simulation {
             let stats = simulation.solver.statistics();
             self.log(
                 Status::Ok,
@@ -506,7 +549,7 @@ impl Instance {
             if let Err(message) = check_value(variable, value) {
                 return self.fail(&message);
             }
-            tunable_changed |= variable.causality == Causality::Parameter && mode == Mode::StepMode;
+            tunable_changed |= variable.causality == Causality::Parameter && is_running(mode);
         }
         let previous = self.core.values.clone();
         for (&vr, &value) in vrs.iter().zip(values) {
@@ -514,7 +557,7 @@ impl Instance {
             self.core.values[vr as usize] = value;
             match variable.causality {
                 Causality::Input => self.core.inputs_pending = true,
-                Causality::Parameter if mode != Mode::StepMode => self.core.simulation = None,
+                Causality::Parameter if !is_running(mode) => self.core.simulation = None,
                 _ => {}
             }
         }
@@ -793,7 +836,16 @@ impl Instance {
     fn take_inputs(&mut self) -> Result<(), Status> {
         self.ensure_simulation()?;
         if let Some(simulation) = self.core.simulation.as_mut() {
-            if self.core.mode == Mode::StepMode || self.core.inputs_pending {
+            if self.model_exchange {
+                if self.core.inputs_pending || simulation.continuous_inputs.is_none() {
+                    let inputs = base_inputs_from(&self.core.values);
+                    if let Err(message) = check_inputs(&inputs) {
+                        return Err(self.fail(&message));
+                    }
+                    simulation.set_continuous_inputs(inputs);
+                    self.core.inputs_pending = false;
+                }
+            } else if self.core.mode == Mode::StepMode || self.core.inputs_pending {
                 let inputs = base_inputs_from(&self.core.values);
                 if let Err(message) = check_inputs(&inputs) {
                     return Err(self.fail(&message));
@@ -811,7 +863,7 @@ impl Instance {
         if self.core.simulation.is_some() {
             return Ok(());
         }
-        match build_simulation(&self.core) {
+        match build_simulation(&self.core, self.model_exchange) {
             Ok((simulation, iterations)) => {
                 if let Some(iterations) = iterations {
                     self.log(
@@ -871,8 +923,11 @@ impl Instance {
                 self.core.simulation = None;
             }
             self.ensure_simulation()?;
-        } else if self.core.inputs_pending && self.core.mode == Mode::StepMode {
-            // New inputs at this communication point: outputs that feed through use them.
+        } else if self.core.inputs_pending
+            && (self.core.mode == Mode::StepMode || is_model_exchange_running(self.core.mode))
+        {
+            // New inputs at this communication point (Model Exchange: at this
+            // instant): outputs that feed through use them.
             self.take_inputs()?;
         }
         let Some(simulation) = self.core.simulation.as_ref() else {
@@ -880,6 +935,20 @@ impl Instance {
         };
         let evaluation = match simulation.evaluate() {
             Ok(evaluation) => evaluation,
+            Err(error) if is_model_exchange_running(self.core.mode) => {
+                // The importer's integrator tried a state out of the
+                // mechanism's range: it may retry with a smaller step.
+                let time = simulation.time;
+                self.log(
+                    Status::Discard,
+                    LogCategory::StatusDiscard,
+                    &format!(
+                        "the state at t = {time} is out of the mechanism's range: {error}. \
+                         Reduce the integration step or restore a valid state."
+                    ),
+                );
+                return Err(Status::Discard);
+            }
             Err(error) => return Err(self.fail(&format!("outputs cannot be evaluated: {error}"))),
         };
         let time = simulation.time;
@@ -897,6 +966,12 @@ impl Instance {
         put(Var::PlatformAx, r.platform_acceleration[0]);
         put(Var::PlatformAy, r.platform_acceleration[1]);
         put(Var::PlatformAlpha, r.platform_acceleration[2]);
+        put(Var::DerPlatformX, evaluation.platform.velocity[0]);
+        put(Var::DerPlatformY, evaluation.platform.velocity[1]);
+        put(Var::DerPlatformTheta, evaluation.platform.velocity[2]);
+        put(Var::DerPlatformVx, r.platform_acceleration[0]);
+        put(Var::DerPlatformVy, r.platform_acceleration[1]);
+        put(Var::DerPlatformOmega, r.platform_acceleration[2]);
         put(Var::DeflectionX, r.relative_pose[0]);
         put(Var::DeflectionY, r.relative_pose[1]);
         put(Var::DeflectionTheta, r.relative_pose[2]);
@@ -917,10 +992,231 @@ impl Instance {
         Ok(())
     }
 
+    /// Model Exchange: from Continuous-Time Mode (or Event Mode) into Event Mode.
+    pub fn enter_event_mode(&mut self) -> Status {
+        self.core.mode = Mode::EventMode;
+        Status::Ok
+    }
+
+    /// Model Exchange: into Continuous-Time Mode.
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        self.core.mode = Mode::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// Model Exchange: sets the independent variable.
+    pub fn set_time(&mut self, time: f64) -> Status {
+        if !time.is_finite() {
+            return self.fail(&format!("time {time} is not finite"));
+        }
+        let Some(simulation) = self.core.simulation.as_mut() else {
+            return self.fail("no simulation (internal error)");
+        };
+        simulation.time = time;
+        self.core.last_successful_time = time;
+        self.core.invalidate_outputs();
+        Status::Ok
+    }
+
+    fn check_state_count(&mut self, n: usize, what: &str) -> Result<(), Status> {
+        if n == CONTINUOUS_STATES {
+            Ok(())
+        } else {
+            Err(self.fail(&format!(
+                "{what} has {n} elements, but this FMU has {CONTINUOUS_STATES} continuous states \
+                 (platform.x, platform.y, platform.theta, platform.vx, platform.vy, platform.omega)"
+            )))
+        }
+    }
+
+    /// Model Exchange: sets the continuous states (absolute platform pose and velocity).
+    pub fn set_continuous_states(&mut self, states: &[f64]) -> Status {
+        if let Err(status) = self.check_state_count(states.len(), "the state vector") {
+            return status;
+        }
+        if let Some((index, value)) = states.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return self.fail(&format!(
+                "continuous state {} = {value} is not finite",
+                STATES[index].info().name
+            ));
+        }
+        let Some(simulation) = self.core.simulation.as_mut() else {
+            return self.fail("no simulation (internal error)");
+        };
+        simulation.state[..CONTINUOUS_STATES].copy_from_slice(states);
+        self.core.invalidate_outputs();
+        Status::Ok
+    }
+
+    /// Model Exchange: the continuous states.
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
+        if let Err(status) = self.check_state_count(out.len(), "the state vector") {
+            return status;
+        }
+        if let Err(status) = self.ensure_state_outputs() {
+            return status;
+        }
+        for (slot, var) in out.iter_mut().zip(STATES) {
+            *slot = self.value(var);
+        }
+        Status::Ok
+    }
+
+    /// Model Exchange: the state derivatives (platform velocity and
+    /// acceleration). A state out of the mechanism's range gives Discard.
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
+        if let Err(status) = self.check_state_count(out.len(), "the derivative vector") {
+            return status;
+        }
+        if let Err(status) = self.ensure_outputs() {
+            return status;
+        }
+        for (slot, var) in out.iter_mut().zip(crate::variables::STATE_DERIVATIVES) {
+            *slot = self.value(var);
+        }
+        Status::Ok
+    }
+
+    /// Model Exchange: nominal magnitudes of the continuous states.
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
+        if let Err(status) = self.check_state_count(out.len(), "the nominal vector") {
+            return status;
+        }
+        for (slot, var) in out.iter_mut().zip(STATES) {
+            *slot = var.info().nominal.unwrap_or(1.0);
+        }
+        Status::Ok
+    }
+
+    /// Model Exchange: there are no event indicators.
+    pub fn check_event_indicator_count(&mut self, n: usize) -> Status {
+        if n == 0 {
+            Status::Ok
+        } else {
+            self.fail(&format!(
+                "{n} event indicators requested, but this FMU has none (numberOfEventIndicators = 0)"
+            ))
+        }
+    }
+
+    /// The partial derivatives `d unknown / d known` (row-major, one row per
+    /// unknown) at the current state, inputs and time, from the exact
+    /// Jacobian of the model. Model Exchange only: the knowns are the
+    /// continuous states and the inputs.
+    pub fn partial_derivatives(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+    ) -> Result<Vec<f64>, Status> {
+        if !self.model_exchange {
+            return Err(self.fail(
+                "directional derivatives are provided in Model Exchange only \
+                 (providesDirectionalDerivative is declared on <ModelExchange>, not on <CoSimulation>)",
+            ));
+        }
+        let mut columns = Vec::with_capacity(knowns.len());
+        for &vr in knowns {
+            let variable = self.lookup(vr, Access::Real)?;
+            let column = match variable.id {
+                id if is_state(id) => id.index() - Var::PlatformX.index(),
+                id if variable.causality == Causality::Input => {
+                    known::BASE_POSE + id.index() - Var::BaseX.index()
+                }
+                _ => {
+                    return Err(self.fail(&format!(
+                        "{} (value reference {vr}) is not a known of the directional derivative \
+                         (knowns: the continuous states platform.* and the inputs base.*)",
+                        variable.name
+                    )))
+                }
+            };
+            columns.push(column);
+        }
+        for &vr in unknowns {
+            let variable = self.lookup(vr, Access::Real)?;
+            if !matches!(variable.causality, Causality::Output | Causality::Local) {
+                return Err(self.fail(&format!(
+                    "{} (value reference {vr}) is not an unknown of the directional derivative \
+                     (unknowns: state derivatives, outputs, local variables)",
+                    variable.name
+                )));
+            }
+        }
+        self.ensure_outputs()?;
+        let Some(simulation) = self.core.simulation.as_ref() else {
+            return Err(self.fail("no simulation (internal error)"));
+        };
+        let platform = simulation.platform();
+        let base = simulation.base_motion(simulation.time);
+        let isolator = simulation.isolator;
+        let jacobian = match isolator.respond_with_jacobian(&platform, &base) {
+            Ok((_, jacobian)) => jacobian,
+            // ensure_outputs evaluated the same state successfully.
+            Err(error) => {
+                return Err(self.fail(&format!("derivatives cannot be evaluated: {error}")))
+            }
+        };
+        let mut matrix = Vec::with_capacity(unknowns.len() * knowns.len());
+        for &vr in unknowns {
+            let row = unknown_row(VARIABLES[vr as usize].id, &jacobian, &isolator, &platform);
+            matrix.extend(columns.iter().map(|&k| row[k]));
+        }
+        Ok(matrix)
+    }
+
     /// The integrated state, for tests and benchmarks.
     pub fn state_vector(&self) -> Option<[f64; STATE_SIZE]> {
         self.core.simulation.as_ref().map(|s| s.state)
     }
+}
+
+/// `d unknown / d z` for one unknown (see [`crate::model::known`]).
+fn unknown_row(
+    unknown: Var,
+    jacobian: &ResponseJacobian,
+    isolator: &Isolator,
+    platform: &crate::model::PlatformState,
+) -> [f64; KNOWNS] {
+    let mut row = [0.0; KNOWNS];
+    let unknown = derivative_output(unknown);
+    let index = unknown.index();
+    let parameters = &isolator.parameters;
+    if is_state(unknown) {
+        row[index - Var::PlatformX.index()] = 1.0;
+        return row;
+    }
+    match unknown {
+        Var::PlatformAx | Var::PlatformAy | Var::PlatformAlpha => {
+            row = jacobian.platform_acceleration[index - Var::PlatformAx.index()]
+        }
+        Var::DeflectionX | Var::DeflectionY | Var::DeflectionTheta => {
+            row = jacobian.relative_pose[index - Var::DeflectionX.index()]
+        }
+        Var::DeflectionCompression => {
+            for (value, dq) in row.iter_mut().zip(&jacobian.relative_pose[1]) {
+                *value = -dq / parameters.reference_height;
+            }
+        }
+        Var::BaseFx | Var::BaseFy | Var::BaseTorque => {
+            row = jacobian.base_load[index - Var::BaseFx.index()]
+        }
+        Var::EnergyPotential => {
+            row = jacobian.elastic_energy;
+            row[known::PLATFORM_POSE + 1] += parameters.mass * parameters.gravity;
+        }
+        Var::EnergyKinetic => {
+            let v = &platform.velocity;
+            row[known::PLATFORM_VELOCITY] = parameters.mass * v[0];
+            row[known::PLATFORM_VELOCITY + 1] = parameters.mass * v[1];
+            row[known::PLATFORM_VELOCITY + 2] = parameters.inertia * v[2];
+        }
+        id if (Var::Leg1Alpha.index()..=Var::Leg4Gamma.index()).contains(&id.index()) => {
+            row = jacobian.leg_angles[index - Var::Leg1Alpha.index()]
+        }
+        // energy.dissipated and energy.baseWork stay 0 in Model Exchange.
+        _ => {}
+    }
+    row
 }
 
 /// Outputs that are read off the state without evaluating the forces: a
@@ -949,12 +1245,17 @@ fn settable(variable: &Variable, mode: Mode) -> Result<(), String> {
         // Reference FMUs) set start values of inputs there; accepting it harms nothing.
         Causality::Input => matches!(
             mode,
-            Mode::Instantiated | Mode::InitializationMode | Mode::StepMode
+            Mode::Instantiated
+                | Mode::InitializationMode
+                | Mode::StepMode
+                | Mode::EventMode
+                | Mode::ContinuousTimeMode
         ),
+        // Model Exchange: tunable parameters change at events only.
         Causality::Parameter => match variable.variability {
             Variability::Tunable => matches!(
                 mode,
-                Mode::Instantiated | Mode::InitializationMode | Mode::StepMode
+                Mode::Instantiated | Mode::InitializationMode | Mode::StepMode | Mode::EventMode
             ),
             _ => matches!(mode, Mode::Instantiated | Mode::InitializationMode),
         },
@@ -1080,7 +1381,10 @@ pub fn parameters_from(values: &[f64]) -> Parameters {
 
 /// Builds the simulation from the values; returns the Newton iteration count
 /// when it started at equilibrium.
-fn build_simulation(core: &Core) -> Result<(Simulation, Option<usize>), String> {
+fn build_simulation(
+    core: &Core,
+    model_exchange: bool,
+) -> Result<(Simulation, Option<usize>), String> {
     let values = &core.values;
     let v = |var: Var| values[var.index()];
     let isolator = Isolator::new(parameters_from(values)).map_err(|e| e.to_string())?;
@@ -1100,10 +1404,19 @@ fn build_simulation(core: &Core) -> Result<(Simulation, Option<usize>), String> 
         end_frequency: v(Var::ExcitationFEnd),
         duration,
     };
-    let velocity_source = if v(Var::BaseVelocitySource) == 2.0 {
-        VelocitySource::FromInputs
-    } else {
-        VelocitySource::FromDisplacement
+    // 1 FromDisplacement, 2 FromInputs, 3 Automatic (by interface).
+    let velocity_source = match (v(Var::BaseVelocitySource) as i64, model_exchange) {
+        (2, _) | (3, true) => VelocitySource::FromInputs,
+        (1, true) => {
+            return Err(
+                "baseVelocitySource = FromDisplacement is not available in Model Exchange: \
+                 the importer sets the base displacement continuously, so there are no \
+                 communication points to derive its velocity from; connect base.vx, base.vy, \
+                 base.omega and use FromInputs or Automatic"
+                    .to_string(),
+            )
+        }
+        _ => VelocitySource::FromDisplacement,
     };
     let base_settings = BaseSettings {
         velocity_source,
@@ -1157,6 +1470,10 @@ fn build_simulation(core: &Core) -> Result<(Simulation, Option<usize>), String> 
         }
         other => other.to_string(),
     })?;
+    let mut simulation = simulation;
+    if model_exchange {
+        simulation.set_continuous_inputs(inputs);
+    }
     let iterations = equilibrium.map(|e| e.iterations);
     Ok((simulation, iterations))
 }

@@ -174,6 +174,11 @@ pub struct Simulation {
     /// reuse the derivative it computed at the end of that step.
     #[serde(default)]
     system_unchanged: bool,
+    /// Model Exchange: the base inputs as the importer set them last; the
+    /// base moves with them continuously (plus the sweep), and the
+    /// integrator is the importer's. `None` in Co-Simulation.
+    #[serde(default)]
+    pub continuous_inputs: Option<BaseInputs>,
 }
 
 /// The right-hand side during one step.
@@ -256,6 +261,7 @@ impl Simulation {
             trajectory: BaseTrajectory::at_rest(start_time, inputs.pose),
             solver,
             system_unchanged: false,
+            continuous_inputs: None,
         };
         simulation.set_inputs(inputs, derivatives);
         let base = simulation.base_motion(start_time);
@@ -319,6 +325,12 @@ impl Simulation {
         self.system_unchanged &= self.trajectory.same_motion_as(&previous);
     }
 
+    /// Model Exchange: the base follows these inputs (pose and velocity as
+    /// given, plus the sweep) from now on.
+    pub fn set_continuous_inputs(&mut self, inputs: BaseInputs) {
+        self.continuous_inputs = Some(inputs);
+    }
+
     /// Replaces the physics (tunable parameters changed between steps).
     pub fn set_isolator(&mut self, isolator: Isolator) {
         self.isolator = isolator;
@@ -328,6 +340,21 @@ impl Simulation {
     /// Base motion (inputs as reconstructed, plus the sweep) at time `t` of the current step.
     #[inline]
     pub fn base_motion(&self, t: f64) -> BaseMotion {
+        if let Some(inputs) = &self.continuous_inputs {
+            let mut base = BaseMotion {
+                pose: inputs.pose,
+                velocity: inputs.velocity,
+            };
+            let sweep = &self.base_settings.sweep;
+            if sweep.is_active() {
+                let motion = sweep.at(t - self.start_time);
+                for axis in 0..3 {
+                    base.pose[axis] += motion.displacement[axis];
+                    base.velocity[axis] += motion.velocity[axis];
+                }
+            }
+            return base;
+        }
         base_motion_at(
             &self.trajectory,
             &self.base_settings.sweep,

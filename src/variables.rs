@@ -58,12 +58,17 @@ pub static VELOCITY_SOURCE: EnumerationType = EnumerationType {
         (
             "FromDisplacement",
             1,
-            "Derived from the displacement inputs across communication points (default)",
+            "Derived from the displacement inputs across communication points (Co-Simulation only)",
         ),
         (
             "FromInputs",
             2,
             "Taken from the velocity inputs base.vx, base.vy, base.omega",
+        ),
+        (
+            "Automatic",
+            3,
+            "FromDisplacement in Co-Simulation, FromInputs in Model Exchange (default)",
         ),
     ],
 };
@@ -135,6 +140,10 @@ pub struct Variable {
     pub max: Option<f64>,
     /// For outputs: which inputs it depends on directly.
     pub feedthrough: Feedthrough,
+    /// Model Exchange: for a state derivative `der(x)`, the state `x`.
+    pub derivative_of: Option<Var>,
+    /// Model Exchange: for a continuous state, its nominal magnitude.
+    pub nominal: Option<f64>,
 }
 
 /// A unit: name and SI base-unit exponents `(kg, m, s, rad)`.
@@ -362,6 +371,12 @@ variable_ids!(
     Leg4Alpha,
     Leg4Beta,
     Leg4Gamma,
+    DerPlatformX,
+    DerPlatformY,
+    DerPlatformTheta,
+    DerPlatformVx,
+    DerPlatformVy,
+    DerPlatformOmega,
 );
 
 /// Number of variables.
@@ -398,6 +413,8 @@ const fn base(id: Var, name: &'static str, description: &'static str) -> Variabl
         min: None,
         max: None,
         feedthrough: Feedthrough::None,
+        derivative_of: None,
+        nominal: None,
     }
 }
 
@@ -493,6 +510,20 @@ const fn hinge(id: Var, name: &'static str, description: &'static str) -> Variab
     }
 }
 
+const fn derivative(
+    id: Var,
+    name: &'static str,
+    state: Var,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        unit: Some(unit),
+        derivative_of: Some(state),
+        ..base(id, name, description)
+    }
+}
+
 const POSITIVE: Option<f64> = Some(0.0);
 
 /// The table. Index = value reference = `Var` discriminant.
@@ -579,7 +610,7 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     },
     Variable {
         value_type: ValueType::Enumeration(&VELOCITY_SOURCE),
-        ..parameter(Var::BaseVelocitySource, "baseVelocitySource", Variability::Fixed, 1.0, None, None, "Where the base velocity comes from")
+        ..parameter(Var::BaseVelocitySource, "baseVelocitySource", Variability::Fixed, 3.0, None, None, "Where the base velocity comes from (Automatic: derived from the displacement inputs in Co-Simulation, the velocity inputs in Model Exchange)")
     },
     Variable {
         value_type: ValueType::Integer,
@@ -600,12 +631,30 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     input(Var::BaseVx, "base.vx", "m/s", "Base horizontal velocity (used when baseVelocitySource = FromInputs)"),
     input(Var::BaseVy, "base.vy", "m/s", "Base vertical velocity (used when baseVelocitySource = FromInputs)"),
     input(Var::BaseOmega, "base.omega", "rad/s", "Base pitch rate (used when baseVelocitySource = FromInputs)"),
-    output(Var::PlatformX, "platform.x", Some("m"), Feedthrough::None, "Platform absolute horizontal displacement"),
-    output(Var::PlatformY, "platform.y", Some("m"), Feedthrough::None, "Platform absolute vertical displacement from the unloaded configuration"),
-    output(Var::PlatformTheta, "platform.theta", Some("rad"), Feedthrough::None, "Platform absolute pitch"),
-    output(Var::PlatformVx, "platform.vx", Some("m/s"), Feedthrough::None, "Platform absolute horizontal velocity"),
-    output(Var::PlatformVy, "platform.vy", Some("m/s"), Feedthrough::None, "Platform absolute vertical velocity"),
-    output(Var::PlatformOmega, "platform.omega", Some("rad/s"), Feedthrough::None, "Platform absolute pitch rate"),
+    Variable {
+        nominal: Some(1e-3),
+        ..output(Var::PlatformX, "platform.x", Some("m"), Feedthrough::None, "Platform absolute horizontal displacement")
+    },
+    Variable {
+        nominal: Some(1e-3),
+        ..output(Var::PlatformY, "platform.y", Some("m"), Feedthrough::None, "Platform absolute vertical displacement from the unloaded configuration")
+    },
+    Variable {
+        nominal: Some(1e-2),
+        ..output(Var::PlatformTheta, "platform.theta", Some("rad"), Feedthrough::None, "Platform absolute pitch")
+    },
+    Variable {
+        nominal: Some(1e-2),
+        ..output(Var::PlatformVx, "platform.vx", Some("m/s"), Feedthrough::None, "Platform absolute horizontal velocity")
+    },
+    Variable {
+        nominal: Some(1e-2),
+        ..output(Var::PlatformVy, "platform.vy", Some("m/s"), Feedthrough::None, "Platform absolute vertical velocity")
+    },
+    Variable {
+        nominal: Some(1e-1),
+        ..output(Var::PlatformOmega, "platform.omega", Some("rad/s"), Feedthrough::None, "Platform absolute pitch rate")
+    },
     output(Var::PlatformAx, "platform.ax", Some("m/s2"), Feedthrough::BaseMotion, "Platform absolute horizontal acceleration"),
     output(Var::PlatformAy, "platform.ay", Some("m/s2"), Feedthrough::BaseMotion, "Platform absolute vertical acceleration"),
     output(Var::PlatformAlpha, "platform.alpha", Some("rad/s2"), Feedthrough::BaseMotion, "Platform absolute angular acceleration"),
@@ -618,8 +667,8 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     output(Var::BaseTorque, "base.torque", Some("N.m"), Feedthrough::BaseMotion, "Torque the isolator puts on the base, about the base reference point"),
     output(Var::EnergyPotential, "energy.potential", Some("J"), Feedthrough::BasePose, "Elastic energy of the hinges plus gravitational energy m g Y of the payload"),
     output(Var::EnergyKinetic, "energy.kinetic", Some("J"), Feedthrough::None, "Kinetic energy of the payload"),
-    output(Var::EnergyDissipated, "energy.dissipated", Some("J"), Feedthrough::None, "Energy dissipated by all dampers since the start"),
-    output(Var::EnergyBaseWork, "energy.baseWork", Some("J"), Feedthrough::None, "Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged)"),
+    output(Var::EnergyDissipated, "energy.dissipated", Some("J"), Feedthrough::None, "Energy dissipated by all dampers since the start (Co-Simulation only: in Model Exchange the importer integrates the platform states alone, and this output stays 0)"),
+    output(Var::EnergyBaseWork, "energy.baseWork", Some("J"), Feedthrough::None, "Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged; Co-Simulation only: in Model Exchange this output stays 0)"),
     hinge(Var::Leg1Alpha, "leg[1].alpha", "Angle of hinge I of leg 1"),
     hinge(Var::Leg1Beta, "leg[1].beta", "Angle of hinge II of leg 1"),
     hinge(Var::Leg1Gamma, "leg[1].gamma", "Angle of hinge III of leg 1"),
@@ -632,7 +681,38 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     hinge(Var::Leg4Alpha, "leg[4].alpha", "Angle of hinge I of leg 4"),
     hinge(Var::Leg4Beta, "leg[4].beta", "Angle of hinge II of leg 4"),
     hinge(Var::Leg4Gamma, "leg[4].gamma", "Angle of hinge III of leg 4"),
+    derivative(Var::DerPlatformX, "der(platform.x)", Var::PlatformX, "m/s", "Model Exchange: time derivative of the state platform.x"),
+    derivative(Var::DerPlatformY, "der(platform.y)", Var::PlatformY, "m/s", "Model Exchange: time derivative of the state platform.y"),
+    derivative(Var::DerPlatformTheta, "der(platform.theta)", Var::PlatformTheta, "rad/s", "Model Exchange: time derivative of the state platform.theta"),
+    derivative(Var::DerPlatformVx, "der(platform.vx)", Var::PlatformVx, "m/s2", "Model Exchange: time derivative of the state platform.vx"),
+    derivative(Var::DerPlatformVy, "der(platform.vy)", Var::PlatformVy, "m/s2", "Model Exchange: time derivative of the state platform.vy"),
+    derivative(Var::DerPlatformOmega, "der(platform.omega)", Var::PlatformOmega, "rad/s2", "Model Exchange: time derivative of the state platform.omega"),
 ];
+
+/// The Model Exchange continuous states, in state-vector order.
+pub const STATES: [Var; 6] = [
+    Var::PlatformX,
+    Var::PlatformY,
+    Var::PlatformTheta,
+    Var::PlatformVx,
+    Var::PlatformVy,
+    Var::PlatformOmega,
+];
+
+/// Their derivatives, in the same order.
+pub const STATE_DERIVATIVES: [Var; 6] = [
+    Var::DerPlatformX,
+    Var::DerPlatformY,
+    Var::DerPlatformTheta,
+    Var::DerPlatformVx,
+    Var::DerPlatformVy,
+    Var::DerPlatformOmega,
+];
+
+/// Whether `var` is a Model Exchange continuous state.
+pub fn is_state(var: Var) -> bool {
+    STATES.contains(&var)
+}
 
 /// The variable with this value reference, if any.
 #[inline]
@@ -853,4 +933,59 @@ pub fn instantiation_token() -> &'static str {
             b & 0xffff_ffff_ffff
         )
     })
+}
+
+/// Model Exchange: the continuous states an output or a state derivative
+/// depends on directly (knowns besides the inputs, parameters and time of
+/// [`output_dependencies`]). A state that is an output depends on itself.
+pub fn state_dependencies(unknown: Var) -> Vec<Var> {
+    use Var::*;
+    const POSE: &[Var] = &[PlatformX, PlatformY, PlatformTheta];
+    const VELOCITY: &[Var] = &[PlatformVx, PlatformVy, PlatformOmega];
+    match unknown {
+        PlatformX | PlatformY | PlatformTheta | PlatformVx | PlatformVy | PlatformOmega => {
+            vec![unknown]
+        }
+        PlatformAx | PlatformAy | PlatformAlpha | BaseFx | BaseFy | BaseTorque | DerPlatformVx
+        | DerPlatformVy | DerPlatformOmega => [POSE, VELOCITY].concat(),
+        DeflectionX | DeflectionY | DeflectionTheta | DeflectionCompression | EnergyPotential => {
+            POSE.to_vec()
+        }
+        EnergyKinetic => VELOCITY.to_vec(),
+        DerPlatformX => vec![PlatformVx],
+        DerPlatformY => vec![PlatformVy],
+        DerPlatformTheta => vec![PlatformOmega],
+        _ => Vec::new(),
+    }
+}
+
+/// The output with the same value as a state derivative: the velocity for
+/// `der(pose)`, the acceleration for `der(velocity)`.
+pub fn derivative_output(derivative: Var) -> Var {
+    use Var::*;
+    match derivative {
+        DerPlatformX => PlatformVx,
+        DerPlatformY => PlatformVy,
+        DerPlatformTheta => PlatformOmega,
+        DerPlatformVx => PlatformAx,
+        DerPlatformVy => PlatformAy,
+        DerPlatformOmega => PlatformAlpha,
+        other => other,
+    }
+}
+
+/// Knowns (inputs, parameters, time) a state derivative depends on directly.
+pub fn derivative_dependencies(derivative: Var) -> Vec<Var> {
+    let output = derivative_output(derivative);
+    if is_state(output) {
+        // der(pose) = velocity: a state, nothing else.
+        Vec::new()
+    } else {
+        output_dependencies(output)
+    }
+}
+
+/// Knowns a state derivative depends on at initialization.
+pub fn derivative_initial_dependencies(derivative: Var) -> Vec<Var> {
+    initial_dependencies(derivative_output(derivative))
 }

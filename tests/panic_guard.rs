@@ -188,11 +188,12 @@ fn functions_without_an_instance_catch_a_forced_panic() {
     let text = log.all_text();
     assert_eq!(
         text.matches("caught panic").count(),
-        2,
-        "both instantiate functions log the caught panic: {text}"
+        3,
+        "the three instantiate functions that can succeed log the caught panic: {text}"
     );
     assert!(text.contains("fmi2Instantiate: internal error (caught panic"));
     assert!(text.contains("fmi3InstantiateCoSimulation: internal error (caught panic"));
+    assert!(text.contains("fmi3InstantiateModelExchange: internal error (caught panic"));
     // And the hooks are spent: instantiation works again.
     let mut fmu = Fmu::new(Version::V3, "after");
     fmu.init();

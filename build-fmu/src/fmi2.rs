@@ -4,8 +4,9 @@ use std::io;
 
 use coupled_isolator::logging::MODEL_IDENTIFIER;
 use coupled_isolator::variables::{
-    initial_dependencies, output_dependencies, Causality, ValueType, Variable, ENUMERATION_TYPES,
-    VARIABLES,
+    derivative_dependencies, derivative_initial_dependencies, initial_dependencies, is_state,
+    output_dependencies, state_dependencies, Causality, ValueType, Var, Variable,
+    ENUMERATION_TYPES, STATE_DERIVATIVES, VARIABLES,
 };
 
 use crate::format::{
@@ -18,8 +19,8 @@ use crate::xml::{
 };
 use crate::FmiVersion;
 
-/// The FMI 2.0 Co-Simulation `modelDescription.xml`, generated from the
-/// variable table. Deterministic.
+/// The FMI 2.0 `modelDescription.xml` (Model Exchange and Co-Simulation in
+/// one archive, one binary), generated from the variable table. Deterministic.
 pub fn fmi2_model_description() -> String {
     document(|writer| {
         element_with_children(
@@ -27,6 +28,7 @@ pub fn fmi2_model_description() -> String {
             "fmiModelDescription",
             &root_attributes(FmiVersion::Fmi2),
             |writer| {
+                model_exchange(writer)?;
                 co_simulation(writer)?;
                 unit_definitions(writer)?;
                 type_definitions(writer)?;
@@ -37,6 +39,20 @@ pub fn fmi2_model_description() -> String {
             },
         )
     })
+}
+
+fn model_exchange(writer: &mut XmlWriter) -> io::Result<()> {
+    let attributes: Attributes = vec![
+        ("modelIdentifier", MODEL_IDENTIFIER.to_owned()),
+        // fmi2CompletedIntegratorStep does nothing: there are no step events.
+        ("completedIntegratorStepNotNeeded", "true".to_owned()),
+        ("canNotUseMemoryManagementFunctions", "true".to_owned()),
+        ("canGetAndSetFMUstate", "true".to_owned()),
+        ("canSerializeFMUstate", "true".to_owned()),
+        // Exact derivatives of the model (Model Exchange only).
+        ("providesDirectionalDerivative", "true".to_owned()),
+    ];
+    empty_element(writer, "ModelExchange", &attributes)
 }
 
 fn co_simulation(writer: &mut XmlWriter) -> io::Result<()> {
@@ -121,6 +137,9 @@ fn type_element(variable: &Variable) -> (&'static str, Attributes) {
             if let Some(max) = variable.max {
                 attributes.push(("max", xml_double(max)));
             }
+            if let Some(nominal) = variable.nominal {
+                attributes.push(("nominal", xml_double(nominal)));
+            }
             "Real"
         }
         ValueType::Integer => {
@@ -141,43 +160,85 @@ fn type_element(variable: &Variable) -> (&'static str, Attributes) {
     if let Some(start) = start_text(variable) {
         attributes.push(("start", start));
     }
+    if let Some(state) = variable.derivative_of {
+        attributes.push(("derivative", fmi2_index(state).to_string()));
+    }
     (element, attributes)
 }
 
-/// `<Outputs>` and `<InitialUnknowns>` (no Derivatives: a CS FMU without
-/// directional derivatives need not expose them).
+/// FMI 2.0 indices of `knowns` together with the continuous states that
+/// `unknown` depends on, ascending.
+fn with_states(unknown: Var, knowns: Vec<Var>) -> String {
+    let mut all: Vec<u32> = knowns
+        .into_iter()
+        .chain(state_dependencies(unknown))
+        .map(fmi2_index)
+        .collect();
+    all.sort_unstable();
+    all.dedup();
+    space_separated(all)
+}
+
+/// `<Outputs>`, `<Derivatives>` and `<InitialUnknowns>`. The knowns of an
+/// output or derivative are the inputs, the continuous states and time;
+/// parameters are not.
 fn model_structure(writer: &mut XmlWriter) -> io::Result<()> {
     let outputs: Vec<&Variable> = VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .collect();
+    let is_known = |known: &Var| {
+        matches!(
+            known.info().causality,
+            Causality::Input | Causality::Independent
+        ) || is_state(*known)
+    };
     element_with_children(writer, "ModelStructure", &vec![], |writer| {
         element_with_children(writer, "Outputs", &vec![], |writer| {
             for output in &outputs {
-                // In FMI 2.0 the knowns of a CS output at a communication
-                // point are the inputs (and states); parameters are not.
-                let inputs = output_dependencies(output.id)
+                let knowns = output_dependencies(output.id)
                     .into_iter()
-                    .filter(|known| {
-                        matches!(
-                            known.info().causality,
-                            Causality::Input | Causality::Independent
-                        )
-                    })
-                    .map(fmi2_index);
-                unknown(writer, fmi2_index(output.id), space_separated(inputs))?;
+                    .filter(is_known)
+                    .collect();
+                unknown(
+                    writer,
+                    fmi2_index(output.id),
+                    with_states(output.id, knowns),
+                )?;
+            }
+            Ok(())
+        })?;
+        element_with_children(writer, "Derivatives", &vec![], |writer| {
+            for derivative in STATE_DERIVATIVES {
+                let knowns = derivative_dependencies(derivative)
+                    .into_iter()
+                    .filter(is_known)
+                    .collect();
+                unknown(
+                    writer,
+                    fmi2_index(derivative),
+                    with_states(derivative, knowns),
+                )?;
             }
             Ok(())
         })?;
         element_with_children(writer, "InitialUnknowns", &vec![], |writer| {
-            // Every output has initial="calculated", so every output is an
-            // initial unknown, listed in index order as the standard asks.
+            // Every output (the states among them) and every state derivative
+            // has initial="calculated", so each is an initial unknown, listed
+            // in index order as the standard asks.
             for output in &outputs {
                 let knowns = initial_dependencies(output.id)
                     .into_iter()
                     .filter(|known| is_initial_known(*known))
                     .map(fmi2_index);
                 unknown(writer, fmi2_index(output.id), space_separated(knowns))?;
+            }
+            for derivative in STATE_DERIVATIVES {
+                let knowns = derivative_initial_dependencies(derivative)
+                    .into_iter()
+                    .filter(|known| is_initial_known(*known))
+                    .map(fmi2_index);
+                unknown(writer, fmi2_index(derivative), space_separated(knowns))?;
             }
             Ok(())
         })

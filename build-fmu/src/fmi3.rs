@@ -4,8 +4,9 @@ use std::io;
 
 use coupled_isolator::logging::MODEL_IDENTIFIER;
 use coupled_isolator::variables::{
-    initial_dependencies, output_dependencies, Causality, ValueType, Var, Variable,
-    ENUMERATION_TYPES, VARIABLES,
+    derivative_dependencies, derivative_initial_dependencies, initial_dependencies,
+    output_dependencies, state_dependencies, Causality, ValueType, Var, Variable,
+    ENUMERATION_TYPES, STATE_DERIVATIVES, VARIABLES,
 };
 
 use crate::format::{
@@ -18,8 +19,8 @@ use crate::xml::{
 };
 use crate::FmiVersion;
 
-/// The FMI 3.0 Co-Simulation `modelDescription.xml`, generated from the
-/// variable table. Deterministic.
+/// The FMI 3.0 `modelDescription.xml` (Model Exchange and Co-Simulation in
+/// one archive, one binary), generated from the variable table. Deterministic.
 pub fn fmi3_model_description() -> String {
     document(|writer| {
         element_with_children(
@@ -27,6 +28,7 @@ pub fn fmi3_model_description() -> String {
             "fmiModelDescription",
             &root_attributes(FmiVersion::Fmi3),
             |writer| {
+                model_exchange(writer)?;
                 co_simulation(writer)?;
                 unit_definitions(writer)?;
                 type_definitions(writer)?;
@@ -37,6 +39,20 @@ pub fn fmi3_model_description() -> String {
             },
         )
     })
+}
+
+/// Model Exchange with exact directional and adjoint derivatives; no events.
+fn model_exchange(writer: &mut XmlWriter) -> io::Result<()> {
+    let attributes: Attributes = vec![
+        ("modelIdentifier", MODEL_IDENTIFIER.to_owned()),
+        ("canGetAndSetFMUState", "true".to_owned()),
+        ("canSerializeFMUState", "true".to_owned()),
+        ("providesDirectionalDerivatives", "true".to_owned()),
+        ("providesAdjointDerivatives", "true".to_owned()),
+        // fmi3CompletedIntegratorStep does nothing: there are no step events.
+        ("needsCompletedIntegratorStep", "false".to_owned()),
+    ];
+    empty_element(writer, "ModelExchange", &attributes)
 }
 
 /// Attribute names follow fmi3InterfaceType.xsd: capital `S` in `FMUState`;
@@ -116,6 +132,9 @@ fn variable_element(variable: &Variable) -> (&'static str, Attributes) {
             if let Some(max) = variable.max {
                 attributes.push(("max", xml_double(max)));
             }
+            if let Some(nominal) = variable.nominal {
+                attributes.push(("nominal", xml_double(nominal)));
+            }
             "Float64"
         }
         ValueType::Integer => {
@@ -133,11 +152,28 @@ fn variable_element(variable: &Variable) -> (&'static str, Attributes) {
     if let Some(start) = start_text(variable) {
         attributes.push(("start", start));
     }
+    if let Some(state) = variable.derivative_of {
+        attributes.push(("derivative", state.vr().to_string()));
+    }
     (element, attributes)
 }
 
-/// `<Output>` for every output, then `<InitialUnknown>` for every output (all
-/// have initial="calculated"). Dependencies are value references.
+/// Value references of `knowns` and of the continuous states `unknown`
+/// depends on, ascending.
+fn with_states(unknown: Var, knowns: Vec<Var>) -> String {
+    let mut all: Vec<u32> = knowns
+        .into_iter()
+        .chain(state_dependencies(unknown))
+        .map(Var::vr)
+        .collect();
+    all.sort_unstable();
+    all.dedup();
+    space_separated(all)
+}
+
+/// `<Output>` for every output, `<ContinuousStateDerivative>` for every
+/// state derivative, then `<InitialUnknown>` for each of them (all have
+/// initial="calculated"). Dependencies are value references.
 fn model_structure(writer: &mut XmlWriter) -> io::Result<()> {
     let outputs: Vec<&Variable> = VARIABLES
         .iter()
@@ -145,9 +181,13 @@ fn model_structure(writer: &mut XmlWriter) -> io::Result<()> {
         .collect();
     element_with_children(writer, "ModelStructure", &vec![], |writer| {
         for output in &outputs {
-            // In FMI 3.0 parameters are knowns for outputs, as are inputs.
-            let knowns = output_dependencies(output.id).into_iter().map(Var::vr);
-            unknown(writer, "Output", output.id, space_separated(knowns))?;
+            // In FMI 3.0 parameters are knowns for outputs, as are inputs and states.
+            let knowns = with_states(output.id, output_dependencies(output.id));
+            unknown(writer, "Output", output.id, knowns)?;
+        }
+        for derivative in STATE_DERIVATIVES {
+            let knowns = with_states(derivative, derivative_dependencies(derivative));
+            unknown(writer, "ContinuousStateDerivative", derivative, knowns)?;
         }
         for output in &outputs {
             let knowns = initial_dependencies(output.id)
@@ -155,6 +195,18 @@ fn model_structure(writer: &mut XmlWriter) -> io::Result<()> {
                 .filter(|known| is_initial_known(*known))
                 .map(Var::vr);
             unknown(writer, "InitialUnknown", output.id, space_separated(knowns))?;
+        }
+        for derivative in STATE_DERIVATIVES {
+            let knowns = derivative_initial_dependencies(derivative)
+                .into_iter()
+                .filter(|known| is_initial_known(*known))
+                .map(Var::vr);
+            unknown(
+                writer,
+                "InitialUnknown",
+                derivative,
+                space_separated(knowns),
+            )?;
         }
         Ok(())
     })

@@ -7,8 +7,9 @@ use std::collections::{HashMap, HashSet};
 
 use build_fmu::{fmi2_model_description, fmi3_model_description};
 use coupled_isolator::variables::{
-    initial_dependencies, instantiation_token, output_dependencies, Causality, ValueType, Var,
-    ENUMERATION_TYPES, VARIABLES,
+    derivative_dependencies, derivative_initial_dependencies, initial_dependencies,
+    instantiation_token, output_dependencies, state_dependencies, Causality, ValueType, Var,
+    ENUMERATION_TYPES, STATE_DERIVATIVES, VARIABLES,
 };
 use fmi_rs::model_description::{fmi2, fmi3};
 
@@ -90,13 +91,29 @@ fn fmi2_structure_problems(text: &str) -> Vec<String> {
         .filter(|(_, v)| v.causality == C::Output)
         .map(|(position, _)| position as u32 + 1)
         .collect();
-    for (list_name, list) in [
-        ("Outputs", &md.outputs),
-        ("InitialUnknowns", &md.initialUnknowns),
+    // Variables with a `derivative` attribute, and the states they name.
+    let derivative_indices: Vec<u32> = md
+        .modelVariables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.variableType.derivative().is_ok())
+        .map(|(position, _)| position as u32 + 1)
+        .collect();
+    let state_indices: HashSet<u32> = md
+        .modelVariables
+        .iter()
+        .filter_map(|v| v.variableType.derivative().ok())
+        .collect();
+    // Outputs (the states among them) and derivatives are all calculated.
+    let initial_indices: Vec<u32> = [output_indices.clone(), derivative_indices.clone()].concat();
+    for (list_name, list, expected) in [
+        ("Outputs", &md.outputs, &output_indices),
+        ("Derivatives", &md.derivatives, &derivative_indices),
+        ("InitialUnknowns", &md.initialUnknowns, &initial_indices),
     ] {
         let listed: Vec<u32> = list.iter().map(|u| u.index).collect();
-        if listed != output_indices {
-            problems.push(format!("{list_name} lists {listed:?}, expected every output once in index order {output_indices:?}"));
+        if listed != *expected {
+            problems.push(format!("{list_name} lists {listed:?}, expected every output once in index order {expected:?}"));
         }
         for unknown in list {
             let Some(dependencies) = &unknown.dependencies else {
@@ -121,8 +138,12 @@ fn fmi2_structure_problems(text: &str) -> Vec<String> {
                     continue;
                 };
                 let allowed = match list_name {
-                    // FMI 2.0 CS: the knowns of outputs are the inputs and the independent variable.
-                    "Outputs" => matches!(known.causality, C::Input | C::Independent),
+                    // FMI 2.0: the knowns of outputs and derivatives are the
+                    // inputs, the continuous states and the independent variable.
+                    "Outputs" | "Derivatives" => {
+                        matches!(known.causality, C::Input | C::Independent)
+                            || state_indices.contains(&dependency)
+                    }
                     // Initial unknowns: inputs and initial="exact" variables.
                     _ => known.causality == C::Input || known.initial == Some(Initial::Exact),
                 };
@@ -249,14 +270,31 @@ fn fmi3_structure_problems(md: &fmi3::ModelDescription) -> Vec<String> {
         .filter(|v| v.causality == C::Output)
         .map(|v| v.valueReference)
         .collect();
-    for (list_name, list) in [
-        ("Output", &md.outputs),
-        ("InitialUnknown", &md.initialUnknowns),
+    let derivative_vrs: Vec<u32> = md
+        .modelVariables
+        .iter()
+        .filter(|v| v.variableType.derivative().is_some())
+        .map(|v| v.valueReference)
+        .collect();
+    let state_vrs: HashSet<u32> = md
+        .modelVariables
+        .iter()
+        .filter_map(|v| v.variableType.derivative())
+        .collect();
+    let initial_vrs: Vec<u32> = [output_vrs.clone(), derivative_vrs.clone()].concat();
+    for (list_name, list, expected) in [
+        ("Output", &md.outputs, &output_vrs),
+        (
+            "ContinuousStateDerivative",
+            &md.derivatives,
+            &derivative_vrs,
+        ),
+        ("InitialUnknown", &md.initialUnknowns, &initial_vrs),
     ] {
         let listed: Vec<u32> = list.iter().map(|u| u.valueReference).collect();
-        if listed != output_vrs {
+        if listed != *expected {
             problems.push(format!(
-                "{list_name}s list {listed:?}, expected every output once in order {output_vrs:?}"
+                "{list_name}s list {listed:?}, expected every output once in order {expected:?}"
             ));
         }
         for unknown in list {
@@ -282,8 +320,12 @@ fn fmi3_structure_problems(md: &fmi3::ModelDescription) -> Vec<String> {
                     continue;
                 };
                 let allowed = match list_name {
-                    // FMI 3.0: inputs, parameters and the independent variable are knowns of outputs.
-                    "Output" => matches!(known.causality, C::Input | C::Parameter | C::Independent),
+                    // FMI 3.0: inputs, parameters, continuous states and the
+                    // independent variable are knowns of outputs and derivatives.
+                    "Output" | "ContinuousStateDerivative" => {
+                        matches!(known.causality, C::Input | C::Parameter | C::Independent)
+                            || state_vrs.contains(dependency)
+                    }
                     _ => known.causality == C::Input || known.initial == Some(Initial::Exact),
                 };
                 if !allowed {
@@ -332,6 +374,12 @@ fn fmi2_passes_fmi_rs_validation() {
         cs.canGetAndSetFMUstate && cs.canSerializeFMUstate && cs.canNotUseMemoryManagementFunctions
     );
     assert_eq!(cs.maxOutputDerivativeOrder, 2);
+    // One binary serves both interfaces; only Model Exchange has derivatives.
+    let me = md.modelExchange.as_ref().expect("ModelExchange element");
+    assert_eq!(me.modelIdentifier, cs.modelIdentifier);
+    assert!(me.providesDirectionalDerivative && me.completedIntegratorStepNotNeeded);
+    assert!(me.canGetAndSetFMUstate && me.canSerializeFMUstate);
+    assert_eq!(md.derivatives.len(), 6);
     assert!(md.logCategories.iter().any(|c| c.name == "logAll"));
 }
 
@@ -348,6 +396,12 @@ fn fmi3_passes_fmi_rs_validation() {
     assert!(cs.canGetAndSetFMUState && cs.canSerializeFMUState);
     assert!(!cs.hasEventMode && !cs.providesIntermediateUpdate);
     assert_eq!(cs.maxOutputDerivativeOrder, 2);
+    let me = md.modelExchange.as_ref().expect("ModelExchange element");
+    assert_eq!(me.modelIdentifier, cs.modelIdentifier);
+    assert!(me.providesDirectionalDerivatives && me.providesAdjointDerivatives);
+    assert!(!me.needsCompletedIntegratorStep);
+    assert!(me.canGetAndSetFMUState && me.canSerializeFMUState);
+    assert_eq!(md.derivatives.len(), 6);
     assert!(md.logCategories.iter().all(|c| c.name != "logAll"));
 }
 
@@ -376,7 +430,8 @@ fn mutate(text: &str, from: &str, to: &str) -> String {
 #[test]
 fn fmi2_structure_checks_catch_mutations() {
     let good = fmi2_model_description();
-    // energy.potential's Outputs entry, as generated: its knowns are time and the base pose.
+    // energy.potential's Outputs entry, as generated: its knowns are time,
+    // the base pose and the pose states.
     let index = |var: Var| (var.vr() + 1).to_string();
     let knowns: Vec<String> = output_dependencies(Var::EnergyPotential)
         .into_iter()
@@ -386,6 +441,7 @@ fn fmi2_structure_checks_catch_mutations() {
                 Causality::Input | Causality::Independent
             )
         })
+        .chain(state_dependencies(Var::EnergyPotential))
         .map(index)
         .collect();
     let entry = |list: &[String]| {
@@ -428,8 +484,14 @@ fn fmi2_structure_checks_catch_mutations() {
 #[test]
 fn fmi3_structure_checks_catch_mutations() {
     let good = fmi3_model_description();
-    // energy.kinetic's Output entry, as generated: it depends on m and I.
+    // energy.kinetic's Output entry, as generated: it depends on m, I and
+    // the velocity states.
     let vr = |var: Var| var.vr().to_string();
+    let (vx, vy, omega) = (
+        vr(Var::PlatformVx),
+        vr(Var::PlatformVy),
+        vr(Var::PlatformOmega),
+    );
     let entry = |list: &[String]| {
         format!(
             "<Output valueReference=\"{}\" dependencies=\"{}\"/>",
@@ -437,9 +499,23 @@ fn fmi3_structure_checks_catch_mutations() {
             list.join(" ")
         )
     };
-    let original = entry(&[vr(Var::Mass), vr(Var::Inertia)]);
-    let with_output = entry(&[vr(Var::Mass), vr(Var::Inertia), vr(Var::PlatformX)]);
-    let reversed = entry(&[vr(Var::Inertia), vr(Var::Mass)]);
+    let original = entry(&[
+        vr(Var::Mass),
+        vr(Var::Inertia),
+        vx.clone(),
+        vy.clone(),
+        omega.clone(),
+    ]);
+    // platform.ax is an output but no state: not a known.
+    let with_output = entry(&[
+        vr(Var::Mass),
+        vr(Var::Inertia),
+        vx.clone(),
+        vy.clone(),
+        omega.clone(),
+        vr(Var::PlatformAx),
+    ]);
+    let reversed = entry(&[vr(Var::Inertia), vr(Var::Mass), vx, vy, omega]);
     let cases = [
         // An output as a known of an output.
         (original.as_str(), with_output.as_str(), "not a known"),
@@ -459,21 +535,32 @@ fn fmi3_structure_checks_catch_mutations() {
 fn dependencies_are_the_tables() {
     let md2 = parse_fmi2(&fmi2_model_description());
     let md3 = parse_fmi3(&fmi3_model_description());
-    for (position, output) in outputs_in_table_order().into_iter().enumerate() {
-        let inputs: Vec<u32> = output_dependencies(output)
+    let sorted = |mut list: Vec<u32>| {
+        list.sort_unstable();
+        list
+    };
+    // Outputs and state derivatives: the table's knowns plus the states.
+    let expected = |unknown: Var, knowns: Vec<Var>| {
+        let all: Vec<Var> = knowns
             .into_iter()
+            .chain(state_dependencies(unknown))
+            .collect();
+        let fmi2: Vec<u32> = all
+            .iter()
             .filter(|v| {
                 matches!(
                     v.info().causality,
                     Causality::Input | Causality::Independent
-                )
+                ) || state_dependencies(**v).contains(v)
             })
             .map(|v| v.vr() + 1)
             .collect();
-        let all: Vec<u32> = output_dependencies(output)
-            .into_iter()
-            .map(Var::vr)
-            .collect();
+        let fmi3: Vec<u32> = all.iter().map(|v| v.vr()).collect();
+        (sorted(fmi2), sorted(fmi3))
+    };
+    let outputs = outputs_in_table_order();
+    for (position, output) in outputs.iter().copied().enumerate() {
+        let (fmi2, fmi3) = expected(output, output_dependencies(output));
         let initial: Vec<u32> = initial_dependencies(output)
             .into_iter()
             .map(Var::vr)
@@ -481,7 +568,7 @@ fn dependencies_are_the_tables() {
         let initial_indices: Vec<u32> = initial.iter().map(|vr| vr + 1).collect();
         assert_eq!(
             md2.outputs[position].dependencies.as_deref(),
-            Some(&inputs[..])
+            Some(&fmi2[..])
         );
         assert_eq!(
             md2.initialUnknowns[position].dependencies.as_deref(),
@@ -489,10 +576,39 @@ fn dependencies_are_the_tables() {
         );
         assert_eq!(
             md3.outputs[position].dependencies.as_deref(),
-            Some(&all[..])
+            Some(&fmi3[..])
         );
         assert_eq!(
             md3.initialUnknowns[position].dependencies.as_deref(),
+            Some(&initial[..])
+        );
+    }
+    for (position, derivative) in STATE_DERIVATIVES.into_iter().enumerate() {
+        let (fmi2, fmi3) = expected(derivative, derivative_dependencies(derivative));
+        let initial: Vec<u32> = derivative_initial_dependencies(derivative)
+            .into_iter()
+            .map(Var::vr)
+            .collect();
+        let initial_indices: Vec<u32> = initial.iter().map(|vr| vr + 1).collect();
+        assert_eq!(
+            md2.derivatives[position].dependencies.as_deref(),
+            Some(&fmi2[..])
+        );
+        assert_eq!(
+            md3.derivatives[position].dependencies.as_deref(),
+            Some(&fmi3[..])
+        );
+        let initial_position = outputs.len() + position;
+        assert_eq!(
+            md2.initialUnknowns[initial_position]
+                .dependencies
+                .as_deref(),
+            Some(&initial_indices[..])
+        );
+        assert_eq!(
+            md3.initialUnknowns[initial_position]
+                .dependencies
+                .as_deref(),
             Some(&initial[..])
         );
     }

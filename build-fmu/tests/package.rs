@@ -113,7 +113,11 @@ fn a_missing_library_is_a_clear_error() {
 fn a_library_with_the_test_hook_is_refused() {
     let directory = tempfile::tempdir().expect("temp dir");
     let hooked = directory.path().join("hooked.so");
-    std::fs::write(&hooked, b"\x7fELF...coupled_isolator_test_panic_next_call\0...").unwrap();
+    std::fs::write(
+        &hooked,
+        b"\x7fELF...coupled_isolator_test_panic_next_call\0...",
+    )
+    .unwrap();
     let out = directory.path().join("x.fmu");
     let error = package(FmiVersion::Fmi3, &hooked, &out).expect_err("hooked library");
     assert_eq!(error.kind(), std::io::ErrorKind::InvalidInput);

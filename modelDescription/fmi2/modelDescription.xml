@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{ed9ad6f9-c90d-79bc-a50a-e0cf6cc950b9}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{4417708e-c638-84bc-44fd-27e83e223b49}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="CoupledIsolator" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="CoupledIsolator" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -60,8 +61,9 @@
     </SimpleType>
     <SimpleType name="BaseVelocitySource" description="Where the base velocity comes from">
       <Enumeration>
-        <Item name="FromDisplacement" value="1" description="Derived from the displacement inputs across communication points (default)"/>
+        <Item name="FromDisplacement" value="1" description="Derived from the displacement inputs across communication points (Co-Simulation only)"/>
         <Item name="FromInputs" value="2" description="Taken from the velocity inputs base.vx, base.vy, base.omega"/>
+        <Item name="Automatic" value="3" description="FromDisplacement in Co-Simulation, FromInputs in Model Exchange (default)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -196,8 +198,8 @@
     <ScalarVariable name="solver.maxStepsPerCommunicationStep" valueReference="39" description="Most internal steps one doStep may take (each about a microsecond); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="baseVelocitySource" valueReference="40" description="Where the base velocity comes from" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="BaseVelocitySource" start="1"/>
+    <ScalarVariable name="baseVelocitySource" valueReference="40" description="Where the base velocity comes from (Automatic: derived from the displacement inputs in Co-Simulation, the velocity inputs in Model Exchange)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="BaseVelocitySource" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="inputExtrapolationOrder" valueReference="41" description="Order of the base-pose extrapolation inside a step when the velocity is derived from displacement (0 hold, 1 linear, 2 quadratic)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
@@ -221,22 +223,22 @@
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="platform.x" valueReference="48" description="Platform absolute horizontal displacement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="platform.y" valueReference="49" description="Platform absolute vertical displacement from the unloaded configuration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="platform.theta" valueReference="50" description="Platform absolute pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="platform.vx" valueReference="51" description="Platform absolute horizontal velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="platform.vy" valueReference="52" description="Platform absolute vertical velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="platform.omega" valueReference="53" description="Platform absolute pitch rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="platform.ax" valueReference="54" description="Platform absolute horizontal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
@@ -274,10 +276,10 @@
     <ScalarVariable name="energy.kinetic" valueReference="65" description="Kinetic energy of the payload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="66" description="Energy dissipated by all dampers since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="66" description="Energy dissipated by all dampers since the start (Co-Simulation only: in Model Exchange the importer integrates the platform states alone, and this output stays 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.baseWork" valueReference="67" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.baseWork" valueReference="67" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged; Co-Simulation only: in Model Exchange this output stays 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].alpha" valueReference="68" description="Angle of hinge I of leg 1" causality="local" variability="continuous" initial="calculated">
@@ -316,30 +318,56 @@
     <ScalarVariable name="leg[4].gamma" valueReference="79" description="Angle of hinge III of leg 4" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <ScalarVariable name="der(platform.x)" valueReference="80" description="Model Exchange: time derivative of the state platform.x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="49"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(platform.y)" valueReference="81" description="Model Exchange: time derivative of the state platform.y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(platform.theta)" valueReference="82" description="Model Exchange: time derivative of the state platform.theta" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(platform.vx)" valueReference="83" description="Model Exchange: time derivative of the state platform.vx" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="52"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(platform.vy)" valueReference="84" description="Model Exchange: time derivative of the state platform.vy" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="53"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(platform.omega)" valueReference="85" description="Model Exchange: time derivative of the state platform.omega" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="54"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies="1 43 44 45 46 47 48"/>
-      <Unknown index="56" dependencies="1 43 44 45 46 47 48"/>
-      <Unknown index="57" dependencies="1 43 44 45 46 47 48"/>
-      <Unknown index="58" dependencies="1 43 44 45"/>
-      <Unknown index="59" dependencies="1 43 44 45"/>
-      <Unknown index="60" dependencies="1 43 44 45"/>
-      <Unknown index="61" dependencies="1 43 44 45"/>
-      <Unknown index="62" dependencies="1 43 44 45 46 47 48"/>
-      <Unknown index="63" dependencies="1 43 44 45 46 47 48"/>
-      <Unknown index="64" dependencies="1 43 44 45 46 47 48"/>
-      <Unknown index="65" dependencies="1 43 44 45"/>
-      <Unknown index="66" dependencies=""/>
+      <Unknown index="49" dependencies="49"/>
+      <Unknown index="50" dependencies="50"/>
+      <Unknown index="51" dependencies="51"/>
+      <Unknown index="52" dependencies="52"/>
+      <Unknown index="53" dependencies="53"/>
+      <Unknown index="54" dependencies="54"/>
+      <Unknown index="55" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="56" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="57" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="58" dependencies="1 43 44 45 49 50 51"/>
+      <Unknown index="59" dependencies="1 43 44 45 49 50 51"/>
+      <Unknown index="60" dependencies="1 43 44 45 49 50 51"/>
+      <Unknown index="61" dependencies="1 43 44 45 49 50 51"/>
+      <Unknown index="62" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="63" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="64" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="65" dependencies="1 43 44 45 49 50 51"/>
+      <Unknown index="66" dependencies="52 53 54"/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="81" dependencies="52"/>
+      <Unknown index="82" dependencies="53"/>
+      <Unknown index="83" dependencies="54"/>
+      <Unknown index="84" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="85" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="86" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="49" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
       <Unknown index="50" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
@@ -361,6 +389,12 @@
       <Unknown index="66" dependencies="2 3 4 5 7 8 9 10 11 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
+      <Unknown index="81" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="82" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="83" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="84" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="85" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="86" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

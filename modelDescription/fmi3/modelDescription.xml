@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="CoupledIsolator" instantiationToken="{ed9ad6f9-c90d-79bc-a50a-e0cf6cc950b9}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="CoupledIsolator" instantiationToken="{4417708e-c638-84bc-44fd-27e83e223b49}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="CoupledIsolator" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="CoupledIsolator" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -57,8 +58,9 @@
       <Item name="RungeKutta4" value="2" description="Classical fixed-step Runge-Kutta 4, the paper&apos;s method"/>
     </EnumerationType>
     <EnumerationType name="BaseVelocitySource" description="Where the base velocity comes from">
-      <Item name="FromDisplacement" value="1" description="Derived from the displacement inputs across communication points (default)"/>
+      <Item name="FromDisplacement" value="1" description="Derived from the displacement inputs across communication points (Co-Simulation only)"/>
       <Item name="FromInputs" value="2" description="Taken from the velocity inputs base.vx, base.vy, base.omega"/>
+      <Item name="Automatic" value="3" description="FromDisplacement in Co-Simulation, FromInputs in Model Exchange (default)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -111,7 +113,7 @@
     <Float64 name="solver.maxStep" valueReference="37" description="Largest internal step of the adaptive method" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.01"/>
     <Boolean name="solver.interpolateCommunicationPoints" valueReference="38" description="Adaptive method only: while the inputs leave the base motion unchanged (constant inputs, built-in excitation), step across communication points and take the state there from the continuous extension (order 4) instead of shortening steps to land on each; fewer evaluations at small communication steps" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Int32 name="solver.maxStepsPerCommunicationStep" valueReference="39" description="Most internal steps one doStep may take (each about a microsecond); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end" causality="parameter" variability="fixed" initial="exact" min="1" start="1000000"/>
-    <Enumeration name="baseVelocitySource" valueReference="40" description="Where the base velocity comes from" causality="parameter" variability="fixed" declaredType="BaseVelocitySource" initial="exact" start="1"/>
+    <Enumeration name="baseVelocitySource" valueReference="40" description="Where the base velocity comes from (Automatic: derived from the displacement inputs in Co-Simulation, the velocity inputs in Model Exchange)" causality="parameter" variability="fixed" declaredType="BaseVelocitySource" initial="exact" start="3"/>
     <Int32 name="inputExtrapolationOrder" valueReference="41" description="Order of the base-pose extrapolation inside a step when the velocity is derived from displacement (0 hold, 1 linear, 2 quadratic)" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="2"/>
     <Float64 name="base.x" valueReference="42" description="Base horizontal displacement" causality="input" variability="continuous" initial="exact" unit="m" start="0"/>
     <Float64 name="base.y" valueReference="43" description="Base vertical displacement" causality="input" variability="continuous" initial="exact" unit="m" start="0"/>
@@ -119,12 +121,12 @@
     <Float64 name="base.vx" valueReference="45" description="Base horizontal velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous" initial="exact" unit="m/s" start="0"/>
     <Float64 name="base.vy" valueReference="46" description="Base vertical velocity (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous" initial="exact" unit="m/s" start="0"/>
     <Float64 name="base.omega" valueReference="47" description="Base pitch rate (used when baseVelocitySource = FromInputs)" causality="input" variability="continuous" initial="exact" unit="rad/s" start="0"/>
-    <Float64 name="platform.x" valueReference="48" description="Platform absolute horizontal displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="platform.y" valueReference="49" description="Platform absolute vertical displacement from the unloaded configuration" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="platform.theta" valueReference="50" description="Platform absolute pitch" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="platform.vx" valueReference="51" description="Platform absolute horizontal velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="platform.vy" valueReference="52" description="Platform absolute vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="platform.omega" valueReference="53" description="Platform absolute pitch rate" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="platform.x" valueReference="48" description="Platform absolute horizontal displacement" causality="output" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
+    <Float64 name="platform.y" valueReference="49" description="Platform absolute vertical displacement from the unloaded configuration" causality="output" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
+    <Float64 name="platform.theta" valueReference="50" description="Platform absolute pitch" causality="output" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="platform.vx" valueReference="51" description="Platform absolute horizontal velocity" causality="output" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
+    <Float64 name="platform.vy" valueReference="52" description="Platform absolute vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
+    <Float64 name="platform.omega" valueReference="53" description="Platform absolute pitch rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" nominal="0.1"/>
     <Float64 name="platform.ax" valueReference="54" description="Platform absolute horizontal acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="platform.ay" valueReference="55" description="Platform absolute vertical acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="platform.alpha" valueReference="56" description="Platform absolute angular acceleration" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
@@ -137,8 +139,8 @@
     <Float64 name="base.torque" valueReference="63" description="Torque the isolator puts on the base, about the base reference point" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="energy.potential" valueReference="64" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="energy.kinetic" valueReference="65" description="Kinetic energy of the payload" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="energy.dissipated" valueReference="66" description="Energy dissipated by all dampers since the start" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="energy.baseWork" valueReference="67" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.dissipated" valueReference="66" description="Energy dissipated by all dampers since the start (Co-Simulation only: in Model Exchange the importer integrates the platform states alone, and this output stays 0)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.baseWork" valueReference="67" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged; Co-Simulation only: in Model Exchange this output stays 0)" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="leg[1].alpha" valueReference="68" description="Angle of hinge I of leg 1" causality="local" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="leg[1].beta" valueReference="69" description="Angle of hinge II of leg 1" causality="local" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="leg[1].gamma" valueReference="70" description="Angle of hinge III of leg 1" causality="local" variability="continuous" initial="calculated" unit="rad"/>
@@ -151,28 +153,40 @@
     <Float64 name="leg[4].alpha" valueReference="77" description="Angle of hinge I of leg 4" causality="local" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="leg[4].beta" valueReference="78" description="Angle of hinge II of leg 4" causality="local" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="leg[4].gamma" valueReference="79" description="Angle of hinge III of leg 4" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="der(platform.x)" valueReference="80" description="Model Exchange: time derivative of the state platform.x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="48"/>
+    <Float64 name="der(platform.y)" valueReference="81" description="Model Exchange: time derivative of the state platform.y" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="49"/>
+    <Float64 name="der(platform.theta)" valueReference="82" description="Model Exchange: time derivative of the state platform.theta" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="50"/>
+    <Float64 name="der(platform.vx)" valueReference="83" description="Model Exchange: time derivative of the state platform.vx" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="51"/>
+    <Float64 name="der(platform.vy)" valueReference="84" description="Model Exchange: time derivative of the state platform.vy" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="52"/>
+    <Float64 name="der(platform.omega)" valueReference="85" description="Model Exchange: time derivative of the state platform.omega" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="53"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="48" dependencies=""/>
-    <Output valueReference="49" dependencies=""/>
-    <Output valueReference="50" dependencies=""/>
-    <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
-    <Output valueReference="53" dependencies=""/>
-    <Output valueReference="54" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47"/>
-    <Output valueReference="55" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47"/>
-    <Output valueReference="56" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47"/>
-    <Output valueReference="57" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44"/>
-    <Output valueReference="58" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44"/>
-    <Output valueReference="59" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44"/>
-    <Output valueReference="60" dependencies="0 1 2 3 4 5 6 7 27 28 29 30 31 32 40 41 42 43 44"/>
-    <Output valueReference="61" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47"/>
-    <Output valueReference="62" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47"/>
-    <Output valueReference="63" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47"/>
-    <Output valueReference="64" dependencies="0 1 2 3 4 6 7 8 9 10 17 19 27 28 29 30 31 32 40 41 42 43 44"/>
-    <Output valueReference="65" dependencies="17 18"/>
+    <Output valueReference="48" dependencies="48"/>
+    <Output valueReference="49" dependencies="49"/>
+    <Output valueReference="50" dependencies="50"/>
+    <Output valueReference="51" dependencies="51"/>
+    <Output valueReference="52" dependencies="52"/>
+    <Output valueReference="53" dependencies="53"/>
+    <Output valueReference="54" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="55" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="56" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="57" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
+    <Output valueReference="58" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
+    <Output valueReference="59" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
+    <Output valueReference="60" dependencies="0 1 2 3 4 5 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
+    <Output valueReference="61" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="62" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="63" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="64" dependencies="0 1 2 3 4 6 7 8 9 10 17 19 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
+    <Output valueReference="65" dependencies="17 18 51 52 53"/>
     <Output valueReference="66" dependencies=""/>
     <Output valueReference="67" dependencies=""/>
+    <ContinuousStateDerivative valueReference="80" dependencies="51"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="52"/>
+    <ContinuousStateDerivative valueReference="82" dependencies="53"/>
+    <ContinuousStateDerivative valueReference="83" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <ContinuousStateDerivative valueReference="84" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <ContinuousStateDerivative valueReference="85" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
     <InitialUnknown valueReference="48" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
     <InitialUnknown valueReference="49" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
     <InitialUnknown valueReference="50" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
@@ -193,5 +207,11 @@
     <InitialUnknown valueReference="65" dependencies="1 2 3 4 6 7 8 9 10 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
     <InitialUnknown valueReference="66" dependencies=""/>
     <InitialUnknown valueReference="67" dependencies=""/>
+    <InitialUnknown valueReference="80" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="81" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="82" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="83" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="84" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="85" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -498,10 +498,12 @@ fn jacobian_values(model: &Isolator, z: &[f64; KNOWNS]) -> Vec<f64> {
 
 #[test]
 fn response_jacobian_matches_central_differences() {
-    let mut parameters = Parameters::default();
     // Damping large enough that the velocity-dependent terms matter.
-    parameters.hinge_damping = [2e-3, 1e-3, 3e-3];
-    parameters.generalised_damping = [0.5, 0.3, 1e-4];
+    let parameters = Parameters {
+        hinge_damping: [2e-3, 1e-3, 3e-3],
+        generalised_damping: [0.5, 0.3, 1e-4],
+        ..Default::default()
+    };
     let model = Isolator::new(parameters).unwrap();
     let mut rng = Lcg(7);
     let mut worst: f64 = 0.0;

@@ -202,7 +202,8 @@ impl Sequence<'_> {
                 match version {
                     Version::V2 => fmi2::fmi2Instantiate(
                         name,
-                        if bad == 3 { 0 } else { 1 },
+                        // 2 is neither fmi2ModelExchange nor fmi2CoSimulation.
+                        if bad == 3 { 2 } else { 1 },
                         if bad == 4 { c"".as_ptr() } else { token_ptr },
                         null(),
                         callbacks.as_ptr(),

@@ -74,7 +74,10 @@ const fn row(name: &'static str, allowed: &'static [S], kind: Kind) -> Row {
 use Kind::{Discards, NoStatus, Normal, Unsupported};
 use S::{Err, Failed, Init, Inst, Step, Term};
 
-const ME2: Kind = Unsupported("Model Exchange is not supported");
+/// On a Co-Simulation instance every Model Exchange function is an Error
+/// that says so, whatever the state (the Model Exchange state machine is
+/// tested on Model Exchange instances in `model_exchange.rs`).
+const ME2: Kind = Unsupported("instantiated for Co-Simulation");
 
 /// FMI 2.0 §4.2.4 table (notes A.2); stepInProgress and stepCanceled cannot
 /// be reached (the FMU never returns Pending), so fmi2CancelStep is allowed nowhere.
@@ -102,7 +105,7 @@ pub const FMI2: &[Row] = &[
     row(
         "fmi2GetDirectionalDerivative",
         &[Init, Step, Failed, Term, Err],
-        Unsupported("directional derivatives are not provided"),
+        Unsupported("directional derivatives are provided in Model Exchange only"),
     ),
     row("fmi2SetRealInputDerivatives", &[Inst, Init, Step], Normal),
     row(
@@ -118,19 +121,19 @@ pub const FMI2: &[Row] = &[
     row("fmi2GetBooleanStatus", &[Step, Failed, Term], Normal),
     row("fmi2GetStringStatus", &[Step, Failed, Term], Discards),
     row("fmi2FreeInstance", ALL, NoStatus),
-    row("fmi2EnterEventMode", NONE, ME2),
-    row("fmi2NewDiscreteStates", NONE, ME2),
-    row("fmi2EnterContinuousTimeMode", NONE, ME2),
-    row("fmi2CompletedIntegratorStep", NONE, ME2),
-    row("fmi2SetTime", NONE, ME2),
-    row("fmi2SetContinuousStates", NONE, ME2),
-    row("fmi2GetDerivatives", NONE, ME2),
-    row("fmi2GetEventIndicators", NONE, ME2),
-    row("fmi2GetContinuousStates", NONE, ME2),
-    row("fmi2GetNominalsOfContinuousStates", NONE, ME2),
+    row("fmi2EnterEventMode", ALL, ME2),
+    row("fmi2NewDiscreteStates", ALL, ME2),
+    row("fmi2EnterContinuousTimeMode", ALL, ME2),
+    row("fmi2CompletedIntegratorStep", ALL, ME2),
+    row("fmi2SetTime", ALL, ME2),
+    row("fmi2SetContinuousStates", ALL, ME2),
+    row("fmi2GetDerivatives", ALL, ME2),
+    row("fmi2GetEventIndicators", ALL, ME2),
+    row("fmi2GetContinuousStates", ALL, ME2),
+    row("fmi2GetNominalsOfContinuousStates", ALL, ME2),
 ];
 
-const ME3: Kind = Unsupported("Model Exchange is not supported");
+const ME3: Kind = Unsupported("instantiated with fmi3InstantiateCoSimulation");
 const CLOCKS: Kind = Unsupported("no Clocks");
 const EVENTS: Kind = Unsupported("hasEventMode = false");
 const DEPENDENCIES: Kind = Unsupported("providesPerElementDependencies = false");
@@ -194,12 +197,12 @@ pub const FMI3: &[Row] = &[
     row(
         "fmi3GetDirectionalDerivative",
         &[Init, Step, Failed, Term, Err],
-        Unsupported("directional derivatives are not provided"),
+        Unsupported("directional derivatives are provided in Model Exchange only"),
     ),
     row(
         "fmi3GetAdjointDerivative",
         &[Init, Step, Failed, Term, Err],
-        Unsupported("adjoint derivatives are not provided"),
+        Unsupported("directional derivatives are provided in Model Exchange only"),
     ),
     row(
         "fmi3EnterConfigurationMode",
@@ -222,18 +225,18 @@ pub const FMI3: &[Row] = &[
     row("fmi3SetShiftDecimal", NONE, CLOCKS),
     row("fmi3SetShiftFraction", NONE, CLOCKS),
     row("fmi3EvaluateDiscreteStates", NONE, EVENTS),
-    row("fmi3UpdateDiscreteStates", NONE, EVENTS),
-    row("fmi3EnterEventMode", NONE, EVENTS),
-    row("fmi3EnterContinuousTimeMode", NONE, ME3),
-    row("fmi3CompletedIntegratorStep", NONE, ME3),
-    row("fmi3SetTime", NONE, ME3),
-    row("fmi3SetContinuousStates", NONE, ME3),
-    row("fmi3GetContinuousStateDerivatives", NONE, ME3),
-    row("fmi3GetEventIndicators", NONE, ME3),
-    row("fmi3GetContinuousStates", NONE, ME3),
-    row("fmi3GetNominalsOfContinuousStates", NONE, ME3),
-    row("fmi3GetNumberOfEventIndicators", NONE, ME3),
-    row("fmi3GetNumberOfContinuousStates", NONE, ME3),
+    row("fmi3UpdateDiscreteStates", ALL, EVENTS),
+    row("fmi3EnterEventMode", ALL, EVENTS),
+    row("fmi3EnterContinuousTimeMode", ALL, ME3),
+    row("fmi3CompletedIntegratorStep", ALL, ME3),
+    row("fmi3SetTime", ALL, ME3),
+    row("fmi3SetContinuousStates", ALL, ME3),
+    row("fmi3GetContinuousStateDerivatives", ALL, ME3),
+    row("fmi3GetEventIndicators", ALL, ME3),
+    row("fmi3GetContinuousStates", ALL, ME3),
+    row("fmi3GetNominalsOfContinuousStates", ALL, ME3),
+    row("fmi3GetNumberOfEventIndicators", ALL, ME3),
+    row("fmi3GetNumberOfContinuousStates", ALL, ME3),
     row(
         "fmi3ActivateModelPartition",
         NONE,
@@ -504,7 +507,7 @@ fn functions_without_instance() {
     unsafe {
         assert!(fmi2::fmi2Instantiate(
             name.as_ptr(),
-            0,
+            2,
             token.as_ptr(),
             std::ptr::null(),
             callbacks.as_ptr(),
@@ -578,7 +581,7 @@ fn functions_without_instance() {
         .is_null());
         assert!(fmi3::fmi3InstantiateModelExchange(
             name.as_ptr(),
-            token.as_ptr(),
+            c"{wrong}".as_ptr(),
             std::ptr::null(),
             false,
             true,
@@ -602,11 +605,11 @@ fn functions_without_instance() {
     }
     let text = log.all_text();
     for fragment in [
-        "Co-Simulation only",
+        "neither fmi2ModelExchange = 0 nor fmi2CoSimulation = 1",
         "does not match",
         "instanceName is null",
         "eventModeUsed = true",
-        "no <ModelExchange>",
+        "fmi3InstantiateModelExchange: instantiationToken {wrong}",
         "no <ScheduledExecution>",
     ] {
         assert!(text.contains(fragment), "{fragment:?} not in {text}");
