@@ -189,6 +189,15 @@ impl Fmu {
     }
 
     pub fn with_logging(version: Version, name: &str, logging_on: bool) -> Self {
+        Self::instantiate(version, name, logging_on, false)
+    }
+
+    /// A new Model Exchange instance with logging on.
+    pub fn model_exchange(version: Version, name: &str) -> Self {
+        Self::instantiate(version, name, true, true)
+    }
+
+    fn instantiate(version: Version, name: &str, logging_on: bool, model_exchange: bool) -> Self {
         let log = Box::<Log>::default();
         let name = CString::new(name).unwrap();
         let token = token();
@@ -199,7 +208,7 @@ impl Fmu {
                 unsafe {
                     fmi2::fmi2Instantiate(
                         name.as_ptr(),
-                        1,
+                        if model_exchange { 0 } else { 1 },
                         token.as_ptr(),
                         std::ptr::null(),
                         callbacks.as_ptr(),
@@ -208,6 +217,18 @@ impl Fmu {
                     )
                 }
             }
+            // SAFETY: valid strings; the environment (`log`) outlives the instance (freed in drop first).
+            Version::V3 if model_exchange => unsafe {
+                fmi3::fmi3InstantiateModelExchange(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    std::ptr::null(),
+                    false,
+                    logging_on,
+                    (&*log as *const Log).cast_mut().cast(),
+                    Some(logger3),
+                )
+            },
             Version::V3 => {
                 // SAFETY: valid strings; the environment (`log`) outlives the instance (freed in drop first).
                 unsafe {

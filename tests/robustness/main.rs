@@ -7,4 +7,5 @@
 mod calls;
 mod common;
 mod fuzz_api;
+mod model_exchange;
 mod state_machine;
