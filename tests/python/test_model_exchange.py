@@ -1,0 +1,108 @@
+"""Model Exchange through fmpy: CVode integrates the isolator itself and
+agrees with Co-Simulation; the model description declares both interfaces."""
+
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+from conftest import fmu_path
+
+SWEEP = {
+    "excitation.amplitudeX": 0.1e-3,
+    "excitation.amplitudeY": 0.2e-3,
+    "excitation.amplitudeTheta": 0.02,
+    "excitation.fStart": 1.0,
+    "excitation.fEnd": 20.0,
+    "excitation.duration": 1.0,
+}
+OUTPUTS = ["platform.x", "platform.y", "platform.theta", "platform.vy", "base.fy", "base.torque"]
+
+
+def test_both_interfaces_share_one_binary_and_declare_the_states(version):
+    md = read_model_description(fmu_path(version))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
+    if version == "2.0":
+        assert md.modelExchange.providesDirectionalDerivative
+    else:
+        # fmpy 0.3.32 looks for the FMI 2.0 spelling in 3.0 files too; read
+        # the schema's names (providesDirectionalDerivatives, plural) directly.
+        with zipfile.ZipFile(fmu_path(version)) as archive:
+            text = archive.read("modelDescription.xml").decode()
+        element = text[text.index("<ModelExchange") : text.index("/>", text.index("<ModelExchange"))]
+        assert 'providesDirectionalDerivatives="true"' in element
+        assert 'providesAdjointDerivatives="true"' in element
+    states = [d.variable.derivative.name for d in md.derivatives]
+    assert states == ["platform.x", "platform.y", "platform.theta", "platform.vx", "platform.vy", "platform.omega"]
+    assert md.numberOfEventIndicators == 0
+
+
+def test_cvode_model_exchange_agrees_with_co_simulation(version):
+    """A 1-20 Hz sweep on all three base axes for 1.2 s: CVode (BDF, rtol
+    1e-9) on the Model Exchange interface against the FMU's own DOPRI5
+    (rtol 1e-10) in Co-Simulation, both at 1 ms output points."""
+    common = dict(stop_time=1.2, output_interval=1e-3, start_values=SWEEP, output=OUTPUTS)
+    me = simulate_fmu(fmu_path(version), fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-9, **common)
+    cs = simulate_fmu(
+        fmu_path(version),
+        fmi_type="CoSimulation",
+        **{**common, "start_values": {**SWEEP, "solver.relativeTolerance": 1e-10}},
+    )
+    assert np.allclose(me["time"], cs["time"], rtol=0, atol=1e-12)
+    for name in OUTPUTS:
+        swing = np.ptp(cs[name])
+        error = np.max(np.abs(me[name] - cs[name]))
+        print(f"{version} {name}: max |ME - CS| = {error:.3e}, swing {swing:.3e}, ratio {error / swing:.2e}")
+        assert error <= 1e-5 * swing, (name, error, swing)
+
+
+def test_velocity_inputs_drive_model_exchange_like_co_simulation(version):
+    """Base motion from an input table (pose and velocity of a 3 Hz vertical
+    harmonic): ME with the velocity inputs (Automatic = FromInputs) against
+    CS with the velocity inputs too (FromInputs = 2). Both start at rest
+    relative to a base that moves at 3.8 mm/s; CS with velocity from the
+    displacement would start with the base at rest (one sample, no velocity
+    yet) and ring at the 1.45 Hz resonance, a different experiment."""
+    t = np.linspace(0.0, 1.0, 10001)
+    w = 2 * np.pi * 3.0
+    amplitude = 0.2e-3
+    signals = np.zeros(len(t), dtype=[("time", float), ("base.y", float), ("base.vy", float)])
+    signals["time"] = t
+    signals["base.y"] = amplitude * np.sin(w * t)
+    signals["base.vy"] = amplitude * w * np.cos(w * t)
+    common = dict(stop_time=1.0, output_interval=1e-4, input=signals, output=["platform.y", "base.fy"])
+    me = simulate_fmu(fmu_path(version), fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-9, **common)
+    cs = simulate_fmu(fmu_path(version), fmi_type="CoSimulation", start_values={"baseVelocitySource": 2}, **common)
+    swing = np.ptp(cs["platform.y"])
+    error = np.max(np.abs(me["platform.y"] - cs["platform.y"]))
+    print(f"{version} input table: max |ME - CS| platform.y = {error:.3e}, swing {swing:.3e}")
+    # ME sees the interpolated tables continuously; CS with FromInputs holds
+    # the velocity input over each communication step (pose + velocity * t),
+    # a first-order reconstruction: the difference halves with h (measured
+    # 4.1e-7, 2.1e-7, 9.6e-8, 5.0e-8 m at h = 0.4, 0.2, 0.1, 0.05 ms), so at
+    # h = 0.1 ms it is about 2e-4 of the swing.
+    assert error <= 5e-4 * swing, (error, swing)
+
+
+def test_energy_integrals_are_co_simulation_only(version):
+    me = simulate_fmu(
+        fmu_path(version),
+        fmi_type="ModelExchange",
+        stop_time=0.2,
+        start_values=SWEEP,
+        output=["energy.dissipated", "energy.baseWork", "energy.kinetic"],
+    )
+    assert np.all(me["energy.dissipated"] == 0.0) and np.all(me["energy.baseWork"] == 0.0)
+    assert np.max(me["energy.kinetic"]) > 0.0
+
+
+def test_velocity_from_displacement_is_refused_in_model_exchange(version):
+    with pytest.raises(Exception):
+        simulate_fmu(
+            fmu_path(version),
+            fmi_type="ModelExchange",
+            stop_time=0.1,
+            start_values={"baseVelocitySource": 1},
+        )
