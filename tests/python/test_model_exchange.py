@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from conftest import fmu_path
+from conftest import ROOT, fmu_path
 
 SWEEP = {
     "excitation.amplitudeX": 0.1e-3,
@@ -106,3 +106,26 @@ def test_velocity_from_displacement_is_refused_in_model_exchange(version):
             stop_time=0.1,
             start_values={"baseVelocitySource": 1},
         )
+
+
+def test_the_exact_jacobian_helps_cvode_in_a_stiff_case():
+    """examples/model_exchange_jacobian.py over 3 s: nearly rigid, heavily
+    damped legs (k, c x 1e6) under a 1 Hz base motion, rtol 1e-10. With the
+    FMU's directional derivatives CVode needs fewer steps, right-hand sides
+    and Jacobians than with its own difference quotients, for the same result."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "examples"))
+    from model_exchange_jacobian import run
+
+    case = (3.0, 1e-10, 1e6, 1e6, 1e-2, 1.0)
+    y_dq, dq = run(False, *case)
+    y_exact, exact = run(True, *case)
+    print("difference quotients:", dq)
+    print("exact:", exact)
+    assert np.max(np.abs(y_dq - y_exact)) < 1e-9 * np.ptp(y_dq) + 1e-12
+    assert exact["steps"] < dq["steps"]
+    assert exact["Jacobian evaluations"] < dq["Jacobian evaluations"]
+    total = lambda s: s["rhs evaluations (integrator)"] + s["rhs evaluations (difference-quotient Jacobian)"]
+    assert total(exact) < total(dq)
+    assert exact["rhs evaluations (difference-quotient Jacobian)"] == 0
