@@ -11,7 +11,7 @@ use std::sync::{Arc, Mutex};
 use build_fmu::FmiVersion;
 use coupled_isolator::variables::{by_name, Var};
 use fmi_rs::fmi2::types::{fmi2Status, fmi2StatusKind};
-use fmi_rs::fmi2::{CS, FMU2};
+use fmi_rs::fmi2::{CS, FMU2, ME};
 use fmi_rs::fmi3::native::NativeLibrary;
 use fmi_rs::fmi3::types::fmi3Status;
 use fmi_rs::fmi3::{Implementation, FMU3};
@@ -315,4 +315,254 @@ fn fmi_rs_sees_errors_with_their_messages() {
         false
     )
     .is_err());
+}
+
+/// Classical RK4 over `[0, STOP]` with the importer's calls: set time, set
+/// states, get derivatives; returns platform.y at each step end.
+fn integrate_rk4(mut rhs: impl FnMut(f64, &[f64; 6]) -> [f64; 6], mut x: [f64; 6]) -> Vec<f64> {
+    const H: f64 = 1e-4;
+    const N: usize = 5000;
+    let mut ys = Vec::with_capacity(N);
+    for k in 0..N {
+        let t = k as f64 * H;
+        let add = |a: &[f64; 6], b: &[f64; 6], s: f64| -> [f64; 6] {
+            std::array::from_fn(|i| a[i] + s * b[i])
+        };
+        let k1 = rhs(t, &x);
+        let k2 = rhs(t + 0.5 * H, &add(&x, &k1, 0.5 * H));
+        let k3 = rhs(t + 0.5 * H, &add(&x, &k2, 0.5 * H));
+        let k4 = rhs(t + H, &add(&x, &k3, H));
+        x = std::array::from_fn(|i| x[i] + H / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        ys.push(x[1]);
+    }
+    ys
+}
+
+fn model_exchange_fmi2() -> (Vec<f64>, f64) {
+    let dir = extracted(FmiVersion::Fmi2);
+    let unzipped = dir.path().join("unzipped");
+    let md = fmi_rs::model_description::fmi2::ModelDescription::from_path(
+        &unzipped.join("modelDescription.xml"),
+    )
+    .unwrap();
+    let logger = Arc::new(Captured::default());
+    let fmu = FMU2::<ME>::new(
+        &unzipped,
+        "CoupledIsolator",
+        "me2",
+        &md.guid,
+        false,
+        false,
+        false,
+        logger.clone(),
+        false,
+    )
+    .expect("instantiate for Model Exchange");
+    assert_eq!(fmu.setupExperiment(None, 0.0, None), fmi2Status::Ok);
+    for (name, value) in SWEEP {
+        assert_eq!(fmu.setReal(&[vr(name)], &[value]), fmi2Status::Ok, "{name}");
+    }
+    assert_eq!(fmu.enterInitializationMode(), fmi2Status::Ok);
+    assert_eq!(fmu.exitInitializationMode(), fmi2Status::Ok);
+    let (mut more, mut terminate, mut nominals, mut values, mut next) =
+        (true, true, true, true, Some(0.0));
+    assert_eq!(
+        fmu.newDiscreteStates(
+            &mut more,
+            &mut terminate,
+            &mut nominals,
+            &mut values,
+            &mut next
+        ),
+        fmi2Status::Ok
+    );
+    assert!(!more && !terminate && next.is_none());
+    assert_eq!(fmu.enterContinuousTimeMode(), fmi2Status::Ok);
+    let mut x = [0.0; 6];
+    assert_eq!(fmu.getContinuousStates(&mut x), fmi2Status::Ok);
+    // d der(platform.vy) / d platform.y: minus the vertical stiffness over m.
+    let mut dvdy = [0.0];
+    assert_eq!(
+        fmu.getDirectionalDerivative(
+            &[Var::DerPlatformVy.vr()],
+            &[Var::PlatformY.vr()],
+            &[1.0],
+            &mut dvdy
+        ),
+        fmi2Status::Ok
+    );
+    let ys = integrate_rk4(
+        |t, x| {
+            assert_eq!(fmu.setTime(t), fmi2Status::Ok);
+            assert_eq!(fmu.setContinuousStates(x), fmi2Status::Ok);
+            let mut dx = [0.0; 6];
+            assert_eq!(fmu.getDerivatives(&mut dx), fmi2Status::Ok);
+            dx
+        },
+        x,
+    );
+    let (mut enter, mut stop) = (1, 1);
+    assert_eq!(
+        fmu.completedIntegratorStep(1, &mut enter, &mut stop),
+        fmi2Status::Ok
+    );
+    assert_eq!((enter, stop), (0, 0));
+    assert_eq!(fmu.terminate(), fmi2Status::Ok);
+    (ys, dvdy[0])
+}
+
+fn model_exchange_fmi3() -> (Vec<f64>, f64) {
+    let dir = extracted(FmiVersion::Fmi3);
+    let unzipped = dir.path().join("unzipped");
+    let md = fmi_rs::model_description::fmi3::ModelDescription::from_path(
+        &unzipped.join("modelDescription.xml"),
+    )
+    .unwrap();
+    let library = NativeLibrary::load(
+        unzipped
+            .join("binaries")
+            .join(fmi_rs::fmi3::native::PLATFORM_TUPLE)
+            .join(format!(
+                "CoupledIsolator{}",
+                fmi_rs::SHARED_LIBRARY_EXTENSION
+            )),
+    )
+    .expect("load the 3.0 binary");
+    let logger = Arc::new(Captured::default());
+    let fmu = FMU3::instantiateModelExchange(
+        Box::new(library) as Box<dyn Implementation>,
+        None,
+        "me3",
+        &md.instantiationToken,
+        false,
+        false,
+        logger.clone(),
+        false,
+    )
+    .expect("instantiate for Model Exchange");
+    for (name, value) in SWEEP {
+        assert_eq!(
+            fmu.setFloat64(&[vr(name)], &[value]),
+            fmi3Status::Ok,
+            "{name}"
+        );
+    }
+    assert_eq!(fmu.enterInitializationMode(None, 0.0, None), fmi3Status::Ok);
+    assert_eq!(fmu.exitInitializationMode(), fmi3Status::Ok);
+    let mut n = 0;
+    assert_eq!(fmu.getNumberOfContinuousStates(&mut n), fmi3Status::Ok);
+    assert_eq!(n, 6);
+    assert_eq!(fmu.getNumberOfEventIndicators(&mut n), fmi3Status::Ok);
+    assert_eq!(n, 0);
+    let (mut more, mut terminate, mut nominals, mut values, mut next) =
+        (true, true, true, true, Some(0.0));
+    assert_eq!(
+        fmu.updateDiscreteStates(
+            &mut more,
+            &mut terminate,
+            &mut nominals,
+            &mut values,
+            &mut next
+        ),
+        fmi3Status::Ok
+    );
+    assert!(!more && !terminate && next.is_none());
+    assert_eq!(fmu.enterContinuousTimeMode(), fmi3Status::Ok);
+    let mut x = [0.0; 6];
+    assert_eq!(fmu.getContinuousStates(&mut x), fmi3Status::Ok);
+    let mut dvdy = [0.0];
+    assert_eq!(
+        fmu.getDirectionalDerivative(
+            &[Var::DerPlatformVy.vr()],
+            &[Var::PlatformY.vr()],
+            &[1.0],
+            &mut dvdy
+        ),
+        fmi3Status::Ok
+    );
+    let ys = integrate_rk4(
+        |t, x| {
+            assert_eq!(fmu.setTime(t), fmi3Status::Ok);
+            assert_eq!(fmu.setContinuousStates(x), fmi3Status::Ok);
+            let mut dx = [0.0; 6];
+            assert_eq!(fmu.getContinuousStateDerivatives(&mut dx), fmi3Status::Ok);
+            dx
+        },
+        x,
+    );
+    let (mut enter, mut stop) = (true, true);
+    assert_eq!(
+        fmu.completedIntegratorStep(true, &mut enter, &mut stop),
+        fmi3Status::Ok
+    );
+    assert!(!enter && !stop);
+    assert_eq!(fmu.terminate(), fmi3Status::Ok);
+    (ys, dvdy[0])
+}
+
+#[test]
+fn model_exchange_runs_through_fmi_rs_in_both_versions() {
+    let (ys2, dvdy2) = model_exchange_fmi2();
+    let (ys3, dvdy3) = model_exchange_fmi3();
+    // Same physics through either API: every bit equal.
+    assert!(ys2
+        .iter()
+        .zip(&ys3)
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert_eq!(dvdy2.to_bits(), dvdy3.to_bits());
+    // The vertical stiffness at equilibrium is small and positive (QZS).
+    assert!(dvdy2 < 0.0 && dvdy2 > -1e4, "{dvdy2}");
+    // The sweep moved the platform.
+    let swing = ys2.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - ys2.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(swing > 1e-5, "{swing}");
+    // RK4 at 0.1 ms through Model Exchange against the FMU's own adaptive
+    // solver in Co-Simulation (same sweep, no base-x input) at 1 ms points.
+    let (cs, _) = run_fmi2_sweep_only();
+    for (k, y_cs) in cs.iter().enumerate() {
+        let y_me = ys2[10 * k + 9];
+        assert!(
+            (y_me - y_cs).abs() <= 1e-6 * swing,
+            "t = {} ms: ME {y_me}, CS {y_cs}",
+            k + 1
+        );
+    }
+}
+
+/// The Co-Simulation run of [`SWEEP`] alone for 0.5 s at 1 ms steps: platform.y.
+fn run_fmi2_sweep_only() -> (Vec<f64>, Vec<Message>) {
+    let dir = extracted(FmiVersion::Fmi2);
+    let unzipped = dir.path().join("unzipped");
+    let md = fmi_rs::model_description::fmi2::ModelDescription::from_path(
+        &unzipped.join("modelDescription.xml"),
+    )
+    .unwrap();
+    let logger = Arc::new(Captured::default());
+    let fmu = FMU2::<CS>::new(
+        &unzipped,
+        "CoupledIsolator",
+        "cs",
+        &md.guid,
+        false,
+        false,
+        false,
+        logger.clone(),
+        false,
+    )
+    .unwrap();
+    assert_eq!(fmu.setupExperiment(None, 0.0, None), fmi2Status::Ok);
+    for (name, value) in SWEEP {
+        assert_eq!(fmu.setReal(&[vr(name)], &[value]), fmi2Status::Ok);
+    }
+    assert_eq!(fmu.enterInitializationMode(), fmi2Status::Ok);
+    assert_eq!(fmu.exitInitializationMode(), fmi2Status::Ok);
+    let mut ys = Vec::new();
+    for k in 0..500 {
+        assert_eq!(fmu.doStep(k as f64 * 1e-3, 1e-3, 1), fmi2Status::Ok);
+        let mut y = [0.0];
+        assert_eq!(fmu.getReal(&[Var::PlatformY.vr()], &mut y), fmi2Status::Ok);
+        ys.push(y[0]);
+    }
+    let messages = logger.0.lock().unwrap().clone();
+    (ys, messages)
 }

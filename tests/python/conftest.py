@@ -37,6 +37,8 @@ def version(request):
 
 
 _EXTRACTED = {}
+# Loggers handed to fmpy's logger proxy, kept for the whole session (see Instance).
+_PROXIED_LOGGERS = []
 
 
 def extracted(version):
@@ -85,6 +87,11 @@ class Instance:
 
             addLoggerProxy(ctypes.byref(callbacks))
             self._callbacks = callbacks
+            # addLoggerProxy keeps this logger in a process-wide pointer that
+            # fmpy's default callbacks (simulate_fmu without `logger=`) go
+            # through too: it must outlive the instance, or a later FMU that
+            # logs through the default callbacks calls a freed closure.
+            _PROXIED_LOGGERS.append(callbacks)
             self.fmu.instantiate(callbacks=callbacks, loggingOn=logging_on)
         else:
             self.fmu = FMU3Slave(

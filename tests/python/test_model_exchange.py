@@ -99,13 +99,21 @@ def test_energy_integrals_are_co_simulation_only(version):
 
 
 def test_velocity_from_displacement_is_refused_in_model_exchange(version):
-    with pytest.raises(Exception):
+    messages = []
+
+    def logger(*args):  # FMI 2.0: (env, instance, status, category, message); 3.0 without instance
+        messages.append(args[-1].decode())
+
+    with pytest.raises(Exception, match="ExitInitializationMode"):
         simulate_fmu(
             fmu_path(version),
             fmi_type="ModelExchange",
             stop_time=0.1,
             start_values={"baseVelocitySource": 1},
+            logger=logger,
+            debug_logging=True,
         )
+    assert any("not available in Model Exchange" in m for m in messages), messages
 
 
 def test_the_exact_jacobian_helps_cvode_in_a_stiff_case():
