@@ -333,6 +333,9 @@ impl Component {
     pub fn set_fmu_state(&mut self, handle: *mut c_void) -> Status {
         match self.state_mut(handle).map(|saved| saved.clone()) {
             Some(saved) => {
+                if let Some(message) = self.instance.state_mismatch(&saved) {
+                    return self.instance.fail(&message);
+                }
                 self.instance.restore_state(&saved);
                 Status::Ok
             }

@@ -787,6 +787,40 @@ impl Instance {
         target.clone_from(&self.core);
     }
 
+    /// Why `state` cannot be restored into this instance: a state of a
+    /// Model Exchange instance into a Co-Simulation one, or the reverse.
+    pub fn state_mismatch(&self, state: &SavedState) -> Option<String> {
+        let model_exchange_state = is_model_exchange_running(state.mode)
+            || state
+                .simulation
+                .as_ref()
+                .is_some_and(|s| s.continuous_inputs.is_some());
+        let co_simulation_state = matches!(state.mode, Mode::StepMode | Mode::StepFailed)
+            || state
+                .simulation
+                .as_ref()
+                .is_some_and(|s| s.continuous_inputs.is_none());
+        let interface = |me: bool| {
+            if me {
+                "Model Exchange"
+            } else {
+                "Co-Simulation"
+            }
+        };
+        let mismatch = if self.model_exchange {
+            co_simulation_state
+        } else {
+            model_exchange_state
+        };
+        mismatch.then(|| {
+            format!(
+                "the FMU state comes from a {} instance; this instance was instantiated for {}",
+                interface(!self.model_exchange),
+                interface(self.model_exchange)
+            )
+        })
+    }
+
     /// Restores a saved state.
     pub fn restore_state(&mut self, state: &SavedState) {
         self.core.clone_from(state);

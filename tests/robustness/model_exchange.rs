@@ -565,3 +565,40 @@ fn from_displacement_is_refused_in_model_exchange() {
             .contains("not available in Model Exchange"));
     }
 }
+
+#[test]
+fn fmu_states_restore_within_model_exchange_but_not_across_interfaces() {
+    for version in VERSIONS {
+        // Within Model Exchange: a saved state comes back exactly.
+        let mut fmu = drive(version, M::Cont);
+        let (_, x) = fmu.states();
+        let saved = fmu.get_state();
+        let mut moved = x;
+        moved[3] = 0.01;
+        assert_eq!(fmu.set_states(&moved), OK);
+        assert_eq!(fmu.set_state(saved), OK);
+        assert_eq!(fmu.states(), (OK, x));
+        // A Co-Simulation state (deserialized from bytes) is refused.
+        let mut cs = Fmu::new(version, "cs");
+        cs.init();
+        let cs_state = cs.get_state();
+        let bytes = cs.serialize(cs_state);
+        let foreign = fmu.deserialize(&bytes);
+        let start = fmu.log.len();
+        assert_eq!(fmu.set_state(foreign), ERROR);
+        assert!(fmu
+            .log
+            .text_since(start)
+            .contains("comes from a Co-Simulation instance"));
+        // And the reverse.
+        let mut me = drive(version, M::Event);
+        let me_state = me.get_state();
+        let bytes = me.serialize(me_state);
+        let foreign = cs.deserialize(&bytes);
+        assert_eq!(cs.set_state(foreign), ERROR);
+        assert!(cs
+            .log
+            .all_text()
+            .contains("comes from a Model Exchange instance"));
+    }
+}
