@@ -3,6 +3,7 @@
 
 mod inertia;
 mod isolator;
+mod jacobian;
 mod kinematics;
 mod params;
 
@@ -10,6 +11,7 @@ pub use inertia::{rod_dynamics, rod_momentum_rate, BaseKinematics, RodDynamics, 
 pub use isolator::{
     BaseMotion, Elastic, Equilibrium, EquilibriumError, Isolator, PlatformState, Response,
 };
+pub use jacobian::{known, ResponseJacobian, Rows, KNOWNS};
 pub use kinematics::{LegAngles, LegGeometry, Matrix3, Mechanism, PitchTrig, Pose, RangeError};
 pub use params::{ParameterError, Parameters, DEFAULT_HINGE_STIFFNESS};
 

@@ -10,4 +10,5 @@ mod concurrency;
 mod faults;
 mod fuzz_api;
 mod memory;
+mod model_exchange;
 mod state_machine;
