@@ -7,6 +7,8 @@ echo "== formatting and lints"
 cargo fmt --all -- --check
 cargo clippy --release --quiet --workspace --all-targets -- -D warnings
 echo "== panic guard (test-only hook; runs first: the FMU build below replaces its library)"
+# The test lists the exports of target/release/libcoupled_isolator.so, so build that first.
+cargo build --release --quiet --features panic-hook -p coupled-isolator
 cargo test --release --quiet --features panic-hook --test panic_guard
 echo "== building the FMUs"
 "$root/scripts/build-fmus.sh"
