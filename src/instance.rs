@@ -112,8 +112,9 @@ pub struct Core {
     derivatives: InputDerivatives,
     /// End of the last successful communication step (or the good part of a discarded one).
     last_successful_time: f64,
-    /// Set when a step left the mechanism's range: the FMU cannot go on from here.
-    range_left: bool,
+    /// Set when a step was discarded part-way (FMI 2.0): the FMU cannot go on
+    /// from there by itself, only from a restored state.
+    stopped_part_way: bool,
 }
 
 impl Core {
@@ -141,7 +142,7 @@ impl Core {
             inputs_pending: true,
             derivatives: [[None; 6]; 2],
             last_successful_time: 0.0,
-            range_left: false,
+            stopped_part_way: false,
         }
     }
 }
@@ -741,7 +742,7 @@ impl Instance {
                     // restored state can), so it asks to terminate: fmpy's FMI 2.0
                     // loop then stops cleanly at the last good time instead of
                     // retrying the same step.
-                    self.core.range_left = true;
+                    self.core.stopped_part_way = true;
                     self.core.mode = Mode::StepFailed;
                     format!(
                         "; the FMU stays at t = {}. Restore a saved state and retry with \
@@ -779,9 +780,9 @@ impl Instance {
         self.core.last_successful_time
     }
 
-    /// Whether the FMU cannot continue (a step left the mechanism's range).
+    /// Whether the FMU cannot continue (a step was discarded part-way).
     pub fn wants_termination(&self) -> bool {
-        self.core.range_left
+        self.core.stopped_part_way
     }
 
     /// Current simulation time.
