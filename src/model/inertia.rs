@@ -77,6 +77,31 @@ struct RodPoint {
     inertia: f64,
 }
 
+impl RodPoint {
+    /// `Rᵀ (r̈ - s̈)`: the centre's acceleration in the base frame's axes beyond
+    /// the base's translation, for `q̈ = qddot` and a base turning at `omega`
+    /// with rate `omega_rate`: the path in q (`B q̈` and its curvature),
+    /// Coriolis, Euler and centripetal terms.
+    fn relative_acceleration(
+        &self,
+        qdot: &[f64; 3],
+        qddot: &[f64; 3],
+        omega: f64,
+        omega_rate: f64,
+    ) -> [f64; 2] {
+        let b = &self.centre_jacobian;
+        let coriolis = perp([dot3(&b[0], qdot), dot3(&b[1], qdot)]);
+        let euler = perp(self.centre);
+        std::array::from_fn(|i| {
+            dot3(&b[i], qddot)
+                + self.centre_curvature[i]
+                + 2.0 * omega * coriolis[i]
+                + omega_rate * euler[i]
+                - omega * omega * self.centre[i]
+        })
+    }
+}
+
 fn quadratic_form(matrix: &Matrix3, v: &[f64; 3]) -> f64 {
     let mut sum = 0.0;
     for a in 0..3 {
@@ -219,18 +244,13 @@ pub fn rod_dynamics(
             }
         }
         let centre_rate = [dot3(&b[0], &qdot), dot3(&b[1], &qdot)];
-        let coriolis = perp(centre_rate);
         let euler = perp(rod.centre);
-        // Rᵀ r̈ at q̈ = 0, plus gravity: translation of the base, curvature of
-        // the path in q, Coriolis, Euler and centripetal terms of the turning base.
-        let mut acceleration = [0.0; 2];
-        for i in 0..2 {
-            acceleration[i] = base_acceleration[i]
-                + rod.centre_curvature[i]
-                + 2.0 * omega * coriolis[i]
-                + omega_rate * euler[i]
-                - omega * omega * rod.centre[i];
-        }
+        // Rᵀ r̈ at q̈ = 0, plus gravity.
+        let relative = rod.relative_acceleration(&qdot, &[0.0; 3], omega, omega_rate);
+        let acceleration = [
+            base_acceleration[0] + relative[0],
+            base_acceleration[1] + relative[1],
+        ];
         let angular_acceleration = omega_rate + rod.angle_curvature;
         for k in 0..3 {
             result.force[k] -= rod.mass * (b[0][k] * acceleration[0] + b[1][k] * acceleration[1])
@@ -273,18 +293,7 @@ pub fn rod_momentum_rate(
     let mut force = [0.0; 2];
     let mut torque = 0.0;
     for rod in rods(mechanism, masses, q, qdot)? {
-        let b = &rod.centre_jacobian;
-        let centre_rate = [dot3(&b[0], &qdot), dot3(&b[1], &qdot)];
-        let coriolis = perp(centre_rate);
-        let euler = perp(rod.centre);
-        let mut relative = [0.0; 2];
-        for i in 0..2 {
-            relative[i] = dot3(&b[i], &qddot)
-                + rod.centre_curvature[i]
-                + 2.0 * omega * coriolis[i]
-                + omega_rate * euler[i]
-                - omega * omega * rod.centre[i];
-        }
+        let relative = rod.relative_acceleration(&qdot, &qddot, omega, omega_rate);
         let turned = rotate(cos_ts, sin_ts, relative);
         let load = [
             rod.mass * (base.acceleration[0] + turned[0]),
