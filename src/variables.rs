@@ -503,6 +503,21 @@ const fn output(
     }
 }
 
+/// An output that is also a Model Exchange state (platform pose and velocity):
+/// no feedthrough, with the nominal value the importer's solver scales by.
+const fn state_output(
+    id: Var,
+    name: &'static str,
+    unit: &'static str,
+    nominal: f64,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        nominal: Some(nominal),
+        ..output(id, name, Some(unit), Feedthrough::None, description)
+    }
+}
+
 const fn hinge(id: Var, name: &'static str, description: &'static str) -> Variable {
     Variable {
         unit: Some("rad"),
@@ -631,30 +646,12 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     input(Var::BaseVx, "base.vx", "m/s", "Base horizontal velocity (used when baseVelocitySource = FromInputs)"),
     input(Var::BaseVy, "base.vy", "m/s", "Base vertical velocity (used when baseVelocitySource = FromInputs)"),
     input(Var::BaseOmega, "base.omega", "rad/s", "Base pitch rate (used when baseVelocitySource = FromInputs)"),
-    Variable {
-        nominal: Some(1e-3),
-        ..output(Var::PlatformX, "platform.x", Some("m"), Feedthrough::None, "Platform absolute horizontal displacement")
-    },
-    Variable {
-        nominal: Some(1e-3),
-        ..output(Var::PlatformY, "platform.y", Some("m"), Feedthrough::None, "Platform absolute vertical displacement from the unloaded configuration")
-    },
-    Variable {
-        nominal: Some(1e-2),
-        ..output(Var::PlatformTheta, "platform.theta", Some("rad"), Feedthrough::None, "Platform absolute pitch")
-    },
-    Variable {
-        nominal: Some(1e-2),
-        ..output(Var::PlatformVx, "platform.vx", Some("m/s"), Feedthrough::None, "Platform absolute horizontal velocity")
-    },
-    Variable {
-        nominal: Some(1e-2),
-        ..output(Var::PlatformVy, "platform.vy", Some("m/s"), Feedthrough::None, "Platform absolute vertical velocity")
-    },
-    Variable {
-        nominal: Some(1e-1),
-        ..output(Var::PlatformOmega, "platform.omega", Some("rad/s"), Feedthrough::None, "Platform absolute pitch rate")
-    },
+    state_output(Var::PlatformX, "platform.x", "m", 1e-3, "Platform absolute horizontal displacement"),
+    state_output(Var::PlatformY, "platform.y", "m", 1e-3, "Platform absolute vertical displacement from the unloaded configuration"),
+    state_output(Var::PlatformTheta, "platform.theta", "rad", 1e-2, "Platform absolute pitch"),
+    state_output(Var::PlatformVx, "platform.vx", "m/s", 1e-2, "Platform absolute horizontal velocity"),
+    state_output(Var::PlatformVy, "platform.vy", "m/s", 1e-2, "Platform absolute vertical velocity"),
+    state_output(Var::PlatformOmega, "platform.omega", "rad/s", 1e-1, "Platform absolute pitch rate"),
     output(Var::PlatformAx, "platform.ax", Some("m/s2"), Feedthrough::BaseMotion, "Platform absolute horizontal acceleration"),
     output(Var::PlatformAy, "platform.ay", Some("m/s2"), Feedthrough::BaseMotion, "Platform absolute vertical acceleration"),
     output(Var::PlatformAlpha, "platform.alpha", Some("rad/s2"), Feedthrough::BaseMotion, "Platform absolute angular acceleration"),
