@@ -40,7 +40,7 @@ fn cycles() -> usize {
     std::env::var("MEMORY_CYCLES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(200)
+        .unwrap_or(2000)
 }
 
 /// One full life: instantiate, initialize with the sweep, step, save states,
@@ -96,10 +96,12 @@ fn instantiate_step_state_free_cycles_return_the_heap() {
     let after = heap_in_use();
     println!("memory: {count} life cycles, C heap in use {before} -> {after} bytes");
     // valgrind (scripts/memcheck.sh) is the authority on leaks; this catches
-    // a leak per cycle without it (the smallest chunk, 32 bytes, over 200
-    // cycles is 6.4 kB; allocator noise is about 1 kB).
+    // a leak per cycle without it. Noise does not grow with the cycle count
+    // (up to 7 kB seen, from the harness and the allocator's bookkeeping) and
+    // a leak does: the smallest chunk, 32 bytes, over 2000 cycles is 64 kB,
+    // so the bound catches any leak of 8 bytes or more per cycle.
     assert!(
-        after <= before + 4096,
+        after <= before + 16 * 1024,
         "the heap grew by {} bytes over {count} cycles",
         after - before
     );
