@@ -199,6 +199,7 @@ fn main() {
     let base = BaseMotion {
         pose: [0.1e-3, 0.05e-3, 0.004],
         velocity: [0.01, 0.02, 0.3],
+        acceleration: [0.5, -0.4, 8.0],
     };
     let platform = PlatformState {
         pose: isolator.absolute_pose(&q, &base.pose),
@@ -255,7 +256,25 @@ fn main() {
         let (s3, c3) = (x * 0.03).sin_cos();
         black_box(sum + s1 + c1 + s2 + c2 + s3 + c3);
     });
+    // The same evaluation with massive rods (MODEL.md §9: 1 g per rod): the
+    // cost of the option when it is on (off, the massless path is unchanged).
+    let with_rods = Isolator::new(Parameters {
+        rod1_mass: 1e-3,
+        rod2_mass: 1e-3,
+        ..Parameters::default()
+    })
+    .unwrap();
+    let rhs_rods = time_per_call(N / 4, |i| {
+        let mut p = platform;
+        p.pose[1] += (i & 7) as f64 * 1e-9;
+        black_box(with_rods.respond(black_box(&p), black_box(&base)).unwrap());
+    });
     println!("right-hand side (Isolator::respond): {:>7.1} ns", rhs * 1e9);
+    println!(
+        "right-hand side with 1 g rods:       {:>7.1} ns ({:.2}x the massless one, same run)",
+        rhs_rods * 1e9,
+        rhs_rods / rhs
+    );
     println!("its transcendental calls alone (4 x [3 sqrt, 2 acos, 1 atan2] + 3 sin_cos): {:>7.1} ns ({:.0}% of the evaluation)", floor * 1e9, floor / rhs * 100.0);
 
     // The sweep through the simulation core, no FMI layer.

@@ -945,6 +945,10 @@ impl Instance {
         let Some(simulation) = self.core.simulation.as_ref() else {
             return Err(self.fail("outputs are not available before initialization"));
         };
+        if !simulation.isolator.parameters.rod_masses().are_zero() {
+            // The rods' kinetic energy needs the base motion and the leg angles.
+            return self.ensure_outputs();
+        }
         let platform = simulation.platform();
         let kinetic = simulation.isolator.kinetic_energy(&platform);
         let time = simulation.time;
@@ -1253,12 +1257,16 @@ fn unknown_row(
         Var::EnergyPotential => {
             row = jacobian.elastic_energy;
             row[known::PLATFORM_POSE + 1] += parameters.mass * parameters.gravity;
+            for (value, rods) in row.iter_mut().zip(&jacobian.rod_gravitational_energy) {
+                *value += rods;
+            }
         }
         Var::EnergyKinetic => {
+            row = jacobian.rod_kinetic_energy;
             let v = &platform.velocity;
-            row[known::PLATFORM_VELOCITY] = parameters.mass * v[0];
-            row[known::PLATFORM_VELOCITY + 1] = parameters.mass * v[1];
-            row[known::PLATFORM_VELOCITY + 2] = parameters.inertia * v[2];
+            row[known::PLATFORM_VELOCITY] += parameters.mass * v[0];
+            row[known::PLATFORM_VELOCITY + 1] += parameters.mass * v[1];
+            row[known::PLATFORM_VELOCITY + 2] += parameters.inertia * v[2];
         }
         id if (Var::Leg1Alpha.index()..=Var::Leg4Gamma.index()).contains(&id.index()) => {
             row = jacobian.leg_angles[index - Var::Leg1Alpha.index()]
@@ -1426,6 +1434,8 @@ pub fn parameters_from(values: &[f64]) -> Parameters {
         mass: v(Var::Mass),
         inertia: v(Var::Inertia),
         gravity: v(Var::Gravity),
+        rod1_mass: v(Var::RodMass1),
+        rod2_mass: v(Var::RodMass2),
     }
 }
 

@@ -196,15 +196,20 @@ fn base_motion_at(
     start_time: f64,
     t: f64,
 ) -> BaseMotion {
-    let (mut pose, mut velocity, _) = trajectory.at(t);
+    let (mut pose, mut velocity, mut acceleration) = trajectory.at(t);
     if sweep.is_active() {
         let sweep_motion = sweep.at(t - start_time);
         for axis in 0..3 {
             pose[axis] += sweep_motion.displacement[axis];
             velocity[axis] += sweep_motion.velocity[axis];
+            acceleration[axis] += sweep_motion.acceleration[axis];
         }
     }
-    BaseMotion { pose, velocity }
+    BaseMotion {
+        pose,
+        velocity,
+        acceleration,
+    }
 }
 
 #[inline]
@@ -293,17 +298,26 @@ impl Simulation {
     /// added to the base work, so the energy balance stays closed.
     pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
         let had_history = !self.history.is_empty();
-        let pose_before = self.base_motion(self.time).pose;
+        let before = self.base_motion(self.time);
         self.record_and_reconstruct(inputs, derivatives);
-        let pose_after = self.base_motion(self.time).pose;
-        if had_history && pose_after != pose_before {
-            let platform = self.platform().pose;
-            let energy = |base_pose: &[f64; 3]| {
-                let q = self.isolator.relative_pose(&platform, base_pose);
+        let after = self.base_motion(self.time);
+        // Massive rods move with the base: a jump of its velocity changes
+        // their kinetic energy, which the base supplies as well.
+        let rods = !self.isolator.parameters.rod_masses().are_zero();
+        if had_history && (after.pose != before.pose || rods && after.velocity != before.velocity) {
+            let platform = self.platform();
+            let energy = |base: &BaseMotion| -> Result<f64, RangeError> {
+                if rods {
+                    let response = self.isolator.respond(&platform, base)?;
+                    return Ok(response.elastic.energy
+                        + response.rod_kinetic_energy
+                        + response.rod_gravitational_energy);
+                }
+                let q = self.isolator.relative_pose(&platform.pose, &base.pose);
                 self.isolator.elastic(q).map(|e| e.energy)
             };
             // A pose out of range is left to the next step, which reports it.
-            if let (Ok(before), Ok(after)) = (energy(&pose_before), energy(&pose_after)) {
+            if let (Ok(before), Ok(after)) = (energy(&before), energy(&after)) {
                 self.state[state_index::BASE_WORK] += after - before;
             }
         }
@@ -341,9 +355,12 @@ impl Simulation {
     #[inline]
     pub fn base_motion(&self, t: f64) -> BaseMotion {
         if let Some(inputs) = &self.continuous_inputs {
+            // The importer gives no input derivatives in Model Exchange: the
+            // inputs' own acceleration is taken as zero (only the rods feel it).
             let mut base = BaseMotion {
                 pose: inputs.pose,
                 velocity: inputs.velocity,
+                acceleration: [0.0; 3],
             };
             let sweep = &self.base_settings.sweep;
             if sweep.is_active() {
@@ -351,6 +368,7 @@ impl Simulation {
                 for axis in 0..3 {
                     base.pose[axis] += motion.displacement[axis];
                     base.velocity[axis] += motion.velocity[axis];
+                    base.acceleration[axis] += motion.acceleration[axis];
                 }
             }
             return base;
@@ -447,9 +465,10 @@ impl Simulation {
             base,
             platform,
             response,
-            kinetic_energy: self.isolator.kinetic_energy(&platform),
+            kinetic_energy: self.isolator.kinetic_energy(&platform) + response.rod_kinetic_energy,
             potential_energy: response.elastic.energy
-                + self.isolator.gravitational_energy(&platform),
+                + self.isolator.gravitational_energy(&platform)
+                + response.rod_gravitational_energy,
             dissipated_energy: self.state[state_index::DISSIPATED],
             base_work: self.state[state_index::BASE_WORK],
         })
@@ -636,6 +655,119 @@ mod tests {
             );
         }
         assert!(jumps > 1e-6, "the test must contain pose jumps ({jumps})");
+    }
+
+    /// Rods of the order of the paper's structure mass (`MODEL.md` §9).
+    fn with_rods(parameters: Parameters) -> Parameters {
+        Parameters {
+            rod1_mass: 1.0e-3,
+            rod2_mass: 2.0e-3,
+            ..parameters
+        }
+    }
+
+    /// The energy checks with massive rods: they close only if the rods'
+    /// inertia, weight, base-acceleration terms and their share of the base
+    /// load all enter consistently.
+    #[test]
+    fn undamped_motion_with_massive_rods_conserves_energy() {
+        let parameters = with_rods(Parameters {
+            hinge_damping: [0.0; 3],
+            ..Parameters::default()
+        });
+        let runs = simulate(
+            parameters,
+            settings([0.0; 3]),
+            adaptive(1e-13, 1e-15),
+            None,
+            5.0,
+            1e-2,
+        );
+        let (initial, _) = total_energy(&runs[0]);
+        let mut worst: f64 = 0.0;
+        let mut rod_kinetic_max: f64 = 0.0;
+        for simulation in &runs {
+            let (energy, _) = total_energy(simulation);
+            worst = worst.max((energy - initial).abs());
+            let response = simulation.evaluate().unwrap().response;
+            rod_kinetic_max = rod_kinetic_max.max(response.rod_kinetic_energy);
+        }
+        assert!(
+            worst <= 1e-9 * initial.abs(),
+            "energy drift {worst:.3e} J of {initial:.6e} J"
+        );
+        assert!(
+            rod_kinetic_max > 1e-7,
+            "rod kinetic energy {rod_kinetic_max:e} J"
+        );
+    }
+
+    #[test]
+    fn energy_balance_with_massive_rods_closes_under_a_turning_base() {
+        for interpolate in [false, true] {
+            let runs = simulate(
+                with_rods(Parameters::default()),
+                BaseSettings {
+                    interpolate,
+                    ..settings([0.35e-3, 0.225e-3, 0.05])
+                },
+                adaptive(1e-12, 1e-14),
+                None,
+                3.0,
+                1e-3,
+            );
+            let (_, initial) = total_energy(&runs[0]);
+            let last = runs.last().unwrap().evaluate().unwrap();
+            assert!(last.base_work.abs() > 1e-5, "{last:?}");
+            for simulation in &runs {
+                let (_, balance) = total_energy(simulation);
+                assert!(
+                    (balance - initial).abs() <= 1e-9 * initial.abs(),
+                    "interpolate {interpolate}: balance off by {:.3e} J at {}",
+                    balance - initial,
+                    simulation.time
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn energy_balance_with_massive_rods_holds_for_sampled_inputs() {
+        // Sampled inputs make the base velocity jump at communication points:
+        // the rods' kinetic energy jumps with it, and the base supplies that.
+        let isolator = Isolator::new(with_rods(Parameters::default())).unwrap();
+        let start = displaced_start(&isolator);
+        let (mut simulation, _) = Simulation::start(
+            isolator,
+            settings([0.0; 3]),
+            adaptive(1e-12, 1e-14),
+            0.0,
+            BaseInputs::default(),
+            &NO_DERIVATIVES,
+            start,
+        )
+        .unwrap();
+        let (_, initial) = total_energy(&simulation);
+        let h = 2e-3;
+        for k in 0..500 {
+            let t = k as f64 * h;
+            let inputs = BaseInputs {
+                pose: [
+                    0.3e-3 * (7.0 * t).sin(),
+                    0.2e-3 * (20.0 * t).sin(),
+                    0.01 * (13.0 * t).cos(),
+                ],
+                velocity: [0.0; 3],
+            };
+            simulation.set_inputs(inputs, &NO_DERIVATIVES);
+            simulation.advance(t + h).unwrap();
+            let (_, balance) = total_energy(&simulation);
+            assert!(
+                (balance - initial).abs() <= 1e-9 * initial.abs(),
+                "step {k}: balance off by {:.3e} J",
+                balance - initial
+            );
+        }
     }
 
     #[test]

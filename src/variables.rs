@@ -377,6 +377,8 @@ variable_ids!(
     DerPlatformVx,
     DerPlatformVy,
     DerPlatformOmega,
+    RodMass1,
+    RodMass2,
 );
 
 /// Number of variables.
@@ -662,8 +664,8 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     output(Var::BaseFx, "base.fx", Some("N"), Feedthrough::BaseMotion, "Horizontal force the isolator puts on the base (inertial frame)"),
     output(Var::BaseFy, "base.fy", Some("N"), Feedthrough::BaseMotion, "Vertical force the isolator puts on the base (inertial frame)"),
     output(Var::BaseTorque, "base.torque", Some("N.m"), Feedthrough::BaseMotion, "Torque the isolator puts on the base, about the base reference point"),
-    output(Var::EnergyPotential, "energy.potential", Some("J"), Feedthrough::BasePose, "Elastic energy of the hinges plus gravitational energy m g Y of the payload"),
-    output(Var::EnergyKinetic, "energy.kinetic", Some("J"), Feedthrough::None, "Kinetic energy of the payload"),
+    output(Var::EnergyPotential, "energy.potential", Some("J"), Feedthrough::BasePose, "Elastic energy of the hinges plus gravitational energy m g Y of the payload (and of the rods when they have mass; zero in the unloaded configuration with the base at zero)"),
+    output(Var::EnergyKinetic, "energy.kinetic", Some("J"), Feedthrough::BaseMotion, "Kinetic energy of the payload (and of the rods, which move with the base, when they have mass)"),
     output(Var::EnergyDissipated, "energy.dissipated", Some("J"), Feedthrough::None, "Energy dissipated by all dampers since the start (Co-Simulation only: in Model Exchange the importer integrates the platform states alone, and this output stays 0)"),
     output(Var::EnergyBaseWork, "energy.baseWork", Some("J"), Feedthrough::None, "Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged; Co-Simulation only: in Model Exchange this output stays 0)"),
     hinge(Var::Leg1Alpha, "leg[1].alpha", "Angle of hinge I of leg 1"),
@@ -684,6 +686,9 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
     derivative(Var::DerPlatformVx, "der(platform.vx)", Var::PlatformVx, "m/s2", "Model Exchange: time derivative of the state platform.vx"),
     derivative(Var::DerPlatformVy, "der(platform.vy)", Var::PlatformVy, "m/s2", "Model Exchange: time derivative of the state platform.vy"),
     derivative(Var::DerPlatformOmega, "der(platform.omega)", Var::PlatformOmega, "rad/s2", "Model Exchange: time derivative of the state platform.omega"),
+    // Appended after the Model Exchange variables so that no value reference moves.
+    fixed(Var::RodMass1, "rodMass1", 0.0, "kg", Some(0.0), "Mass of each rod 1 (base hinge I to hinge II), a uniform slender bar; 0 = the paper's massless legs (MODEL.md section 9)"),
+    fixed(Var::RodMass2, "rodMass2", 0.0, "kg", Some(0.0), "Mass of each rod 2 (hinge II to platform hinge III), a uniform slender bar; 0 = massless"),
 ];
 
 /// The Model Exchange continuous states, in state-vector order.
@@ -787,6 +792,8 @@ mod groups {
     pub const STIFFNESS: &[Var] = &[K1, K2, K3];
     pub const DAMPING: &[Var] = &[C1, C2, C3, Cx, Cy, Ctheta];
     pub const LOAD: &[Var] = &[Mass, Gravity];
+    /// The rods' masses (`MODEL.md` §9).
+    pub const RODS: &[Var] = &[RodMass1, RodMass2];
     pub const START_POSE: &[Var] = &[StartAtEquilibrium, Q0X, Q0Y, Q0Theta];
     pub const START_VELOCITY: &[Var] = &[Q0Vx, Q0Vy, Q0Omega];
     pub const BASE_POSE: &[Var] = &[BaseX, BaseY, BaseTheta];
@@ -849,6 +856,9 @@ pub fn output_dependencies(output: Var) -> Vec<Var> {
             vars.extend_from_slice(GEOMETRY);
             vars.extend_from_slice(STIFFNESS);
             vars.extend_from_slice(DAMPING);
+            // With massive rods every acceleration and load depends on all of
+            // the inertia (one coupled solve); massless, each on its own part.
+            vars.extend_from_slice(RODS);
             match output {
                 PlatformAx | PlatformAy => vars.extend_from_slice(LOAD),
                 PlatformAlpha => vars.push(Inertia),
@@ -864,8 +874,13 @@ pub fn output_dependencies(output: Var) -> Vec<Var> {
             vars.extend_from_slice(GEOMETRY);
             vars.extend_from_slice(STIFFNESS);
             vars.extend_from_slice(LOAD);
+            vars.extend_from_slice(RODS);
         }
-        EnergyKinetic => vars.extend_from_slice(&[Mass, Inertia]),
+        EnergyKinetic => {
+            vars.extend_from_slice(&[Mass, Inertia]);
+            vars.extend_from_slice(GEOMETRY);
+            vars.extend_from_slice(RODS);
+        }
         _ => {}
     }
     sorted(vars)
@@ -878,7 +893,7 @@ pub fn initial_dependencies(output: Var) -> Vec<Var> {
     use Var::*;
     // The start pose: the equilibrium (geometry, stiffness, load, base pitch)
     // or q0, placed on the base pose.
-    let pose: Vec<Var> = [GEOMETRY, STIFFNESS, LOAD, START_POSE, BASE_POSE].concat();
+    let pose: Vec<Var> = [GEOMETRY, STIFFNESS, LOAD, RODS, START_POSE, BASE_POSE].concat();
     let velocity: Vec<Var> = [&pose[..], START_VELOCITY, BASE_VELOCITY, BASE_RATE].concat();
     let mut vars = match output {
         PlatformX | PlatformY | PlatformTheta | DeflectionX | DeflectionY | DeflectionTheta
@@ -948,7 +963,8 @@ pub fn state_dependencies(unknown: Var) -> Vec<Var> {
         DeflectionX | DeflectionY | DeflectionTheta | DeflectionCompression | EnergyPotential => {
             POSE.to_vec()
         }
-        EnergyKinetic => VELOCITY.to_vec(),
+        // The rods' velocity depends on the pose as well.
+        EnergyKinetic => [POSE, VELOCITY].concat(),
         DerPlatformX => vec![PlatformVx],
         DerPlatformY => vec![PlatformVy],
         DerPlatformTheta => vec![PlatformOmega],

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{4417708e-c638-84bc-44fd-27e83e223b49}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{cd22c268-f569-8c22-994a-8a3a83b6683b}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="CoupledIsolator" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="CoupledIsolator" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
@@ -270,10 +270,10 @@
     <ScalarVariable name="base.torque" valueReference="63" description="Torque the isolator puts on the base, about the base reference point" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.potential" valueReference="64" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.potential" valueReference="64" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload (and of the rods when they have mass; zero in the unloaded configuration with the base at zero)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="65" description="Kinetic energy of the payload" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="65" description="Kinetic energy of the payload (and of the rods, which move with the base, when they have mass)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="energy.dissipated" valueReference="66" description="Energy dissipated by all dampers since the start (Co-Simulation only: in Model Exchange the importer integrates the platform states alone, and this output stays 0)" causality="output" variability="continuous" initial="calculated">
@@ -336,6 +336,12 @@
     <ScalarVariable name="der(platform.omega)" valueReference="85" description="Model Exchange: time derivative of the state platform.omega" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="54"/>
     </ScalarVariable>
+    <ScalarVariable name="rodMass1" valueReference="86" description="Mass of each rod 1 (base hinge I to hinge II), a uniform slender bar; 0 = the paper&apos;s massless legs (MODEL.md section 9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rodMass2" valueReference="87" description="Mass of each rod 2 (hinge II to platform hinge III), a uniform slender bar; 0 = massless" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -356,7 +362,7 @@
       <Unknown index="63" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
       <Unknown index="64" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
       <Unknown index="65" dependencies="1 43 44 45 49 50 51"/>
-      <Unknown index="66" dependencies="52 53 54"/>
+      <Unknown index="66" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
     </Outputs>
@@ -369,32 +375,32 @@
       <Unknown index="86" dependencies="1 43 44 45 46 47 48 49 50 51 52 53 54"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="49" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="50" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="51" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="52" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="53" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="54" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="55" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="56" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="57" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="58" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="59" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="60" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="61" dependencies="2 3 4 5 6 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="62" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="63" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="64" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="65" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45"/>
-      <Unknown index="66" dependencies="2 3 4 5 7 8 9 10 11 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="49" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="50" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="51" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="52" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="53" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="54" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="55" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="56" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="57" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="58" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="59" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="60" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="61" dependencies="2 3 4 5 6 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="62" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="63" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="64" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="65" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 43 44 45 87 88"/>
+      <Unknown index="66" dependencies="2 3 4 5 7 8 9 10 11 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
-      <Unknown index="81" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="82" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="83" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="84" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="85" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
-      <Unknown index="86" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48"/>
+      <Unknown index="81" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="82" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="83" dependencies="2 3 4 5 7 8 9 10 11 18 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="84" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="85" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
+      <Unknown index="86" dependencies="2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 41 43 44 45 46 47 48 87 88"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

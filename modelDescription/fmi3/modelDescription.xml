@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="CoupledIsolator" instantiationToken="{4417708e-c638-84bc-44fd-27e83e223b49}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="CoupledIsolator" instantiationToken="{cd22c268-f569-8c22-994a-8a3a83b6683b}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="CoupledIsolator" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="CoupledIsolator" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -137,8 +137,8 @@
     <Float64 name="base.fx" valueReference="61" description="Horizontal force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="base.fy" valueReference="62" description="Vertical force the isolator puts on the base (inertial frame)" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="base.torque" valueReference="63" description="Torque the isolator puts on the base, about the base reference point" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="energy.potential" valueReference="64" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="energy.kinetic" valueReference="65" description="Kinetic energy of the payload" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.potential" valueReference="64" description="Elastic energy of the hinges plus gravitational energy m g Y of the payload (and of the rods when they have mass; zero in the unloaded configuration with the base at zero)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="energy.kinetic" valueReference="65" description="Kinetic energy of the payload (and of the rods, which move with the base, when they have mass)" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="energy.dissipated" valueReference="66" description="Energy dissipated by all dampers since the start (Co-Simulation only: in Model Exchange the importer integrates the platform states alone, and this output stays 0)" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="energy.baseWork" valueReference="67" description="Work done by the base on the isolator since the start, including jumps of the base pose at communication points (kinetic + potential + dissipated - baseWork stays constant while the parameters are unchanged; Co-Simulation only: in Model Exchange this output stays 0)" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="leg[1].alpha" valueReference="68" description="Angle of hinge I of leg 1" causality="local" variability="continuous" initial="calculated" unit="rad"/>
@@ -159,6 +159,8 @@
     <Float64 name="der(platform.vx)" valueReference="83" description="Model Exchange: time derivative of the state platform.vx" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="51"/>
     <Float64 name="der(platform.vy)" valueReference="84" description="Model Exchange: time derivative of the state platform.vy" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="52"/>
     <Float64 name="der(platform.omega)" valueReference="85" description="Model Exchange: time derivative of the state platform.omega" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="53"/>
+    <Float64 name="rodMass1" valueReference="86" description="Mass of each rod 1 (base hinge I to hinge II), a uniform slender bar; 0 = the paper&apos;s massless legs (MODEL.md section 9)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="0"/>
+    <Float64 name="rodMass2" valueReference="87" description="Mass of each rod 2 (hinge II to platform hinge III), a uniform slender bar; 0 = massless" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="48" dependencies="48"/>
@@ -167,51 +169,51 @@
     <Output valueReference="51" dependencies="51"/>
     <Output valueReference="52" dependencies="52"/>
     <Output valueReference="53" dependencies="53"/>
-    <Output valueReference="54" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <Output valueReference="55" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <Output valueReference="56" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+    <Output valueReference="54" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <Output valueReference="55" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <Output valueReference="56" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
     <Output valueReference="57" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
     <Output valueReference="58" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
     <Output valueReference="59" dependencies="0 1 2 3 4 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
     <Output valueReference="60" dependencies="0 1 2 3 4 5 6 7 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
-    <Output valueReference="61" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <Output valueReference="62" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <Output valueReference="63" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <Output valueReference="64" dependencies="0 1 2 3 4 6 7 8 9 10 17 19 27 28 29 30 31 32 40 41 42 43 44 48 49 50"/>
-    <Output valueReference="65" dependencies="17 18 51 52 53"/>
+    <Output valueReference="61" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <Output valueReference="62" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <Output valueReference="63" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <Output valueReference="64" dependencies="0 1 2 3 4 6 7 8 9 10 17 19 27 28 29 30 31 32 40 41 42 43 44 48 49 50 86 87"/>
+    <Output valueReference="65" dependencies="0 1 2 3 4 6 7 17 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
     <Output valueReference="66" dependencies=""/>
     <Output valueReference="67" dependencies=""/>
     <ContinuousStateDerivative valueReference="80" dependencies="51"/>
     <ContinuousStateDerivative valueReference="81" dependencies="52"/>
     <ContinuousStateDerivative valueReference="82" dependencies="53"/>
-    <ContinuousStateDerivative valueReference="83" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <ContinuousStateDerivative valueReference="84" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <ContinuousStateDerivative valueReference="85" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
-    <InitialUnknown valueReference="48" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="49" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="50" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="51" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="52" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="53" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="54" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="55" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="56" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="57" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="58" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="59" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="60" dependencies="1 2 3 4 5 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="61" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="62" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="63" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="64" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44"/>
-    <InitialUnknown valueReference="65" dependencies="1 2 3 4 6 7 8 9 10 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
+    <ContinuousStateDerivative valueReference="83" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <ContinuousStateDerivative valueReference="84" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 19 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <ContinuousStateDerivative valueReference="85" dependencies="0 1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 18 27 28 29 30 31 32 40 41 42 43 44 45 46 47 48 49 50 51 52 53 86 87"/>
+    <InitialUnknown valueReference="48" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="49" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="50" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="51" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="52" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="53" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="54" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="55" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="56" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="57" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="58" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="59" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="60" dependencies="1 2 3 4 5 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="61" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="62" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="63" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="64" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 42 43 44 86 87"/>
+    <InitialUnknown valueReference="65" dependencies="1 2 3 4 6 7 8 9 10 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
     <InitialUnknown valueReference="66" dependencies=""/>
     <InitialUnknown valueReference="67" dependencies=""/>
-    <InitialUnknown valueReference="80" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="81" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="82" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="83" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="84" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
-    <InitialUnknown valueReference="85" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="80" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="81" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="82" dependencies="1 2 3 4 6 7 8 9 10 17 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="83" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="84" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
+    <InitialUnknown valueReference="85" dependencies="1 2 3 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 40 42 43 44 45 46 47 86 87"/>
   </ModelStructure>
 </fmiModelDescription>

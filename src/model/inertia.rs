@@ -14,9 +14,11 @@
 //! and gravity. Everything is exact: the second derivatives of the rod
 //! centres and angles come from the leg-angle Hessians.
 //!
-//! Pure physics, not yet used by the equations of motion (see
-//! `notes/leg-inertia.md` for how it enters them).
+//! [`crate::model::Isolator::respond`] adds these to the platform's
+//! equations when a rod mass is not zero (`notes/leg-inertia.md` has the
+//! derivation).
 
+use super::isolator::BaseMotion;
 use super::kinematics::{Matrix3, Mechanism, PitchTrig, Pose, RangeError};
 
 /// The masses of the two rods of every leg, kg.
@@ -35,17 +37,6 @@ impl RodMasses {
     }
 }
 
-/// The base's absolute motion: pose, velocity and acceleration.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct BaseKinematics {
-    /// `(xs, ys, ts)`: m, m, rad.
-    pub pose: [f64; 3],
-    /// `(vxs, vys, ws)`.
-    pub velocity: [f64; 3],
-    /// `(axs, ays, ws')`.
-    pub acceleration: [f64; 3],
-}
-
 /// The rods' part of the equations of motion, in relative coordinates `q`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RodDynamics {
@@ -62,6 +53,7 @@ pub struct RodDynamics {
 }
 
 /// One rod's centre and angle as functions of `q`, with derivatives.
+#[derive(Debug, Clone, Copy, Default)]
 struct RodPoint {
     /// Centre in the base frame.
     centre: [f64; 2],
@@ -128,16 +120,39 @@ fn rotate(angle_cos: f64, angle_sin: f64, v: [f64; 2]) -> [f64; 2] {
     ]
 }
 
+/// The eight rods (two per leg) at one relative pose and velocity: what both
+/// their generalised force and their momentum rate are made of, computed once.
+#[derive(Debug, Clone, Copy)]
+pub struct Rods {
+    points: [RodPoint; 8],
+    qdot: [f64; 3],
+}
+
+impl Rods {
+    /// The rods at pose `q` moving with `qdot` (relative to the base).
+    pub fn new(
+        mechanism: &Mechanism,
+        masses: RodMasses,
+        q: Pose,
+        qdot: [f64; 3],
+    ) -> Result<Self, RangeError> {
+        Ok(Self {
+            points: rods(mechanism, masses, q, qdot)?,
+            qdot,
+        })
+    }
+}
+
 /// The eight rods at pose `q` moving with `qdot`.
 fn rods(
     mechanism: &Mechanism,
     masses: RodMasses,
     q: Pose,
     qdot: [f64; 3],
-) -> Result<Vec<RodPoint>, RangeError> {
+) -> Result<[RodPoint; 8], RangeError> {
     let trig = PitchTrig::new(q[2]);
     let (l1, l2) = (mechanism.rod1_length, mechanism.rod2_length);
-    let mut points = Vec::with_capacity(8);
+    let mut points = [RodPoint::default(); 8];
     for (index, leg) in mechanism.legs.iter().enumerate() {
         let (angles, hessians) = mechanism.leg_angles_with_hessians(index, q, trig)?;
         let s = leg.mirror;
@@ -208,10 +223,100 @@ fn rods(
                 rod2.centre_jacobian[i][k] = 0.5 * (u_jacobian[i][k] + hinge_iii_jacobian[i][k]);
             }
         }
-        points.push(rod1);
-        points.push(rod2);
+        points[2 * index] = rod1;
+        points[2 * index + 1] = rod2;
     }
     Ok(points)
+}
+
+impl Rods {
+    /// The rods' mass matrix, generalised force and energies for the base
+    /// motion `base` (its acceleration included).
+    pub fn dynamics(&self, gravity: f64, base: &BaseMotion) -> RodDynamics {
+        let qdot = self.qdot;
+        let mut result = RodDynamics::default();
+        let (sin_ts, cos_ts) = base.pose[2].sin_cos();
+        let omega = base.velocity[2];
+        let omega_rate = base.acceleration[2];
+        // Base acceleration and gravity seen in the base frame: Rᵀ (s̈ + g e_y).
+        let base_acceleration = rotate(
+            cos_ts,
+            -sin_ts,
+            [base.acceleration[0], base.acceleration[1] + gravity],
+        );
+        for rod in &self.points {
+            let b = &rod.centre_jacobian;
+            let g = &rod.angle_gradient;
+            for a in 0..3 {
+                for k in 0..3 {
+                    result.mass_matrix[a][k] += rod.mass * (b[0][a] * b[0][k] + b[1][a] * b[1][k])
+                        + rod.inertia * g[a] * g[k];
+                }
+            }
+            let centre_rate = [dot3(&b[0], &qdot), dot3(&b[1], &qdot)];
+            let euler = perp(rod.centre);
+            // Rᵀ r̈ at q̈ = 0, plus gravity.
+            let relative = rod.relative_acceleration(&qdot, &[0.0; 3], omega, omega_rate);
+            let acceleration = [
+                base_acceleration[0] + relative[0],
+                base_acceleration[1] + relative[1],
+            ];
+            let angular_acceleration = omega_rate + rod.angle_curvature;
+            for k in 0..3 {
+                result.force[k] -= rod.mass
+                    * (b[0][k] * acceleration[0] + b[1][k] * acceleration[1])
+                    + rod.inertia * g[k] * angular_acceleration;
+            }
+            // Absolute velocity: ṡ + R (ḃ + ω Ĵ b).
+            let relative = [
+                centre_rate[0] + omega * euler[0],
+                centre_rate[1] + omega * euler[1],
+            ];
+            let turned = rotate(cos_ts, sin_ts, relative);
+            let velocity = [base.velocity[0] + turned[0], base.velocity[1] + turned[1]];
+            let angular_velocity = omega + dot3(g, &qdot);
+            result.kinetic_energy +=
+                0.5 * rod.mass * (velocity[0] * velocity[0] + velocity[1] * velocity[1])
+                    + 0.5 * rod.inertia * angular_velocity * angular_velocity;
+            let height = base.pose[1] + rotate(cos_ts, sin_ts, rod.centre)[1];
+            result.gravitational_energy += rod.mass * gravity * height;
+        }
+        result
+    }
+
+    /// The rods' rate of change of momentum plus their weight, `Σ m (r̈ + g e_y)`
+    /// (inertial frame), and of angular momentum about the base reference point
+    /// plus the moment of their weight, `Σ [(r - s) × m (r̈ + g e_y) + I Φ̈]`, for
+    /// the relative acceleration `qddot`. What the base carries beyond the
+    /// platform's share: the load on the base is minus (the platform's
+    /// momentum rate and weight + this).
+    pub fn momentum_rate(
+        &self,
+        gravity: f64,
+        qddot: &[f64; 3],
+        base: &BaseMotion,
+    ) -> ([f64; 2], f64) {
+        let (sin_ts, cos_ts) = base.pose[2].sin_cos();
+        let omega = base.velocity[2];
+        let omega_rate = base.acceleration[2];
+        let mut force = [0.0; 2];
+        let mut torque = 0.0;
+        for rod in &self.points {
+            let relative = rod.relative_acceleration(&self.qdot, qddot, omega, omega_rate);
+            let turned = rotate(cos_ts, sin_ts, relative);
+            let load = [
+                rod.mass * (base.acceleration[0] + turned[0]),
+                rod.mass * (base.acceleration[1] + turned[1] + gravity),
+            ];
+            let arm = rotate(cos_ts, sin_ts, rod.centre);
+            force[0] += load[0];
+            force[1] += load[1];
+            let angular_acceleration =
+                omega_rate + dot3(&rod.angle_gradient, qddot) + rod.angle_curvature;
+            torque += arm[0] * load[1] - arm[1] * load[0] + rod.inertia * angular_acceleration;
+        }
+        (force, torque)
+    }
 }
 
 /// The rods' mass matrix, generalised force and energies at relative pose
@@ -222,62 +327,12 @@ pub fn rod_dynamics(
     gravity: f64,
     q: Pose,
     qdot: [f64; 3],
-    base: &BaseKinematics,
+    base: &BaseMotion,
 ) -> Result<RodDynamics, RangeError> {
-    let mut result = RodDynamics::default();
-    let (sin_ts, cos_ts) = base.pose[2].sin_cos();
-    let omega = base.velocity[2];
-    let omega_rate = base.acceleration[2];
-    // Base acceleration and gravity seen in the base frame: Rᵀ (s̈ + g e_y).
-    let base_acceleration = rotate(
-        cos_ts,
-        -sin_ts,
-        [base.acceleration[0], base.acceleration[1] + gravity],
-    );
-    for rod in rods(mechanism, masses, q, qdot)? {
-        let b = &rod.centre_jacobian;
-        let g = &rod.angle_gradient;
-        for a in 0..3 {
-            for k in 0..3 {
-                result.mass_matrix[a][k] +=
-                    rod.mass * (b[0][a] * b[0][k] + b[1][a] * b[1][k]) + rod.inertia * g[a] * g[k];
-            }
-        }
-        let centre_rate = [dot3(&b[0], &qdot), dot3(&b[1], &qdot)];
-        let euler = perp(rod.centre);
-        // Rᵀ r̈ at q̈ = 0, plus gravity.
-        let relative = rod.relative_acceleration(&qdot, &[0.0; 3], omega, omega_rate);
-        let acceleration = [
-            base_acceleration[0] + relative[0],
-            base_acceleration[1] + relative[1],
-        ];
-        let angular_acceleration = omega_rate + rod.angle_curvature;
-        for k in 0..3 {
-            result.force[k] -= rod.mass * (b[0][k] * acceleration[0] + b[1][k] * acceleration[1])
-                + rod.inertia * g[k] * angular_acceleration;
-        }
-        // Absolute velocity: ṡ + R (ḃ + ω Ĵ b).
-        let relative = [
-            centre_rate[0] + omega * euler[0],
-            centre_rate[1] + omega * euler[1],
-        ];
-        let turned = rotate(cos_ts, sin_ts, relative);
-        let velocity = [base.velocity[0] + turned[0], base.velocity[1] + turned[1]];
-        let angular_velocity = omega + dot3(g, &qdot);
-        result.kinetic_energy +=
-            0.5 * rod.mass * (velocity[0] * velocity[0] + velocity[1] * velocity[1])
-                + 0.5 * rod.inertia * angular_velocity * angular_velocity;
-        let height = base.pose[1] + rotate(cos_ts, sin_ts, rod.centre)[1];
-        result.gravitational_energy += rod.mass * gravity * height;
-    }
-    Ok(result)
+    Ok(Rods::new(mechanism, masses, q, qdot)?.dynamics(gravity, base))
 }
 
-/// The rods' rate of change of momentum plus their weight, `Σ m (r̈ + g e_y)`
-/// (inertial frame), and of angular momentum about the base reference point
-/// plus the moment of their weight, `Σ [(r - s) × m (r̈ + g e_y) + I Φ̈]`, for
-/// the relative acceleration `qddot`. What the base carries beyond the
-/// platform's wrench: the load on the base is minus (platform wrench + this).
+/// [`Rods::momentum_rate`] at `q`, `qdot` for the relative acceleration `qddot`.
 pub fn rod_momentum_rate(
     mechanism: &Mechanism,
     masses: RodMasses,
@@ -285,28 +340,60 @@ pub fn rod_momentum_rate(
     q: Pose,
     qdot: [f64; 3],
     qddot: [f64; 3],
-    base: &BaseKinematics,
+    base: &BaseMotion,
 ) -> Result<([f64; 2], f64), RangeError> {
-    let (sin_ts, cos_ts) = base.pose[2].sin_cos();
-    let omega = base.velocity[2];
-    let omega_rate = base.acceleration[2];
-    let mut force = [0.0; 2];
-    let mut torque = 0.0;
-    for rod in rods(mechanism, masses, q, qdot)? {
-        let relative = rod.relative_acceleration(&qdot, &qddot, omega, omega_rate);
-        let turned = rotate(cos_ts, sin_ts, relative);
-        let load = [
-            rod.mass * (base.acceleration[0] + turned[0]),
-            rod.mass * (base.acceleration[1] + turned[1] + gravity),
-        ];
-        let arm = rotate(cos_ts, sin_ts, rod.centre);
-        force[0] += load[0];
-        force[1] += load[1];
-        let angular_acceleration =
-            omega_rate + dot3(&rod.angle_gradient, &qddot) + rod.angle_curvature;
-        torque += arm[0] * load[1] - arm[1] * load[0] + rod.inertia * angular_acceleration;
+    Ok(Rods::new(mechanism, masses, q, qdot)?.momentum_rate(gravity, &qddot, base))
+}
+
+/// The rods' weight as a generalised force in `q` (`-∇V_g`, `V_g` their
+/// gravitational energy) and the Hessian `∇²V_g`, for a base turned by
+/// `base_pitch`: what the static equilibrium and the linearisation need.
+/// The Hessian is exact, from the rod centres' curvatures along `e_a` and
+/// `e_a + e_b` (polarisation of the quadratic form).
+pub fn rod_weight(
+    mechanism: &Mechanism,
+    masses: RodMasses,
+    gravity: f64,
+    q: Pose,
+    base_pitch: f64,
+) -> Result<([f64; 3], Matrix3), RangeError> {
+    let (sin_ts, cos_ts) = base_pitch.sin_cos();
+    // The height of a point b of the base frame is (R b)_y = sin ts b_x + cos ts b_y.
+    let height_curvature = |direction: [f64; 3]| -> Result<f64, RangeError> {
+        let points = rods(mechanism, masses, q, direction)?;
+        Ok(points
+            .iter()
+            .map(|rod| {
+                rod.mass
+                    * gravity
+                    * (sin_ts * rod.centre_curvature[0] + cos_ts * rod.centre_curvature[1])
+            })
+            .sum())
+    };
+    let unit = |a: usize| -> [f64; 3] { std::array::from_fn(|k| f64::from(u8::from(k == a))) };
+    let mut diagonal = [0.0; 3];
+    for (a, value) in diagonal.iter_mut().enumerate() {
+        *value = height_curvature(unit(a))?;
     }
-    Ok((force, torque))
+    let mut hessian = [[0.0; 3]; 3];
+    for a in 0..3 {
+        hessian[a][a] = diagonal[a];
+        for b in a + 1..3 {
+            let both: [f64; 3] = std::array::from_fn(|k| unit(a)[k] + unit(b)[k]);
+            let mixed = 0.5 * (height_curvature(both)? - diagonal[a] - diagonal[b]);
+            hessian[a][b] = mixed;
+            hessian[b][a] = mixed;
+        }
+    }
+    let points = rods(mechanism, masses, q, [0.0; 3])?;
+    let mut force = [0.0; 3];
+    for rod in &points {
+        let b = &rod.centre_jacobian;
+        for (k, value) in force.iter_mut().enumerate() {
+            *value -= rod.mass * gravity * (sin_ts * b[0][k] + cos_ts * b[1][k]);
+        }
+    }
+    Ok((force, hessian))
 }
 
 /// Absolute positions of the rod centres and absolute rod angles (up to a
@@ -382,9 +469,9 @@ mod tests {
         std::array::from_fn(|i| c[0][i] + c[1][i] * t + 0.5 * c[2][i] * t * t)
     }
 
-    fn base_at(t: f64) -> BaseKinematics {
+    fn base_at(t: f64) -> BaseMotion {
         let b = &TRAJECTORY.base;
-        BaseKinematics {
+        BaseMotion {
             pose: at(b, t),
             velocity: std::array::from_fn(|i| b[1][i] + b[2][i] * t),
             acceleration: b[2],
@@ -538,9 +625,9 @@ mod tests {
                 < 1e-12 * gravitational.abs().max(1e-9)
         );
         // With the base at rest the kinetic energy is ½ q̇ᵀ M_r q̇.
-        let resting = BaseKinematics {
+        let resting = BaseMotion {
             pose: base_at(0.0).pose,
-            ..BaseKinematics::default()
+            ..BaseMotion::default()
         };
         let qdot = TRAJECTORY.q[1];
         let at_rest = rod_dynamics(

@@ -1,19 +1,24 @@
 //! Energy, forces, equations of motion and static equilibrium of the isolator
 //! (`MODEL.md` §5-§6).
 
+use super::inertia::{rod_weight, RodDynamics, Rods};
 use super::kinematics::{LegAngles, Matrix3, Mechanism, PitchTrig, Pose, RangeError};
 use super::params::{ParameterError, Parameters};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// Motion of the rigid base: pose `(xs, ys, ts)` and velocity `(vxs, vys, ws)`
-/// in the inertial frame.
+/// Motion of the rigid base: pose `(xs, ys, ts)`, velocity `(vxs, vys, ws)`
+/// and acceleration in the inertial frame.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct BaseMotion {
     /// `(xs, ys, ts)`: m, m, rad.
     pub pose: [f64; 3],
     /// `(vxs, vys, ws)`: m/s, m/s, rad/s.
     pub velocity: [f64; 3],
+    /// `(axs, ays, ws')`: m/s², m/s², rad/s². Only the rods' inertia
+    /// (`MODEL.md` §9) feels it; the massless model does not read it.
+    #[serde(default)]
+    pub acceleration: [f64; 3],
 }
 
 /// Absolute state of the platform: pose `(X, Y, T)` and velocity `(VX, VY, W)`.
@@ -57,6 +62,11 @@ pub struct Response {
     pub dissipation_power: f64,
     /// Power the base puts into legs and platform, W.
     pub base_power: f64,
+    /// Kinetic energy of the rods (`MODEL.md` §9; 0 for massless legs), J.
+    pub rod_kinetic_energy: f64,
+    /// Gravitational energy of the rods, zero in the unloaded configuration
+    /// with the base at zero (0 for massless legs), J.
+    pub rod_gravitational_energy: f64,
 }
 
 /// Why no static equilibrium was found.
@@ -127,6 +137,11 @@ pub struct Isolator {
     pub parameters: Parameters,
     /// Derived geometry.
     pub mechanism: Mechanism,
+    /// The rods' gravitational energy in the unloaded configuration with the
+    /// base at zero, which the energy output subtracts (as the platform's
+    /// `m g Y` is zero there), J.
+    #[serde(default)]
+    rod_gravitational_datum: f64,
 }
 
 #[inline]
@@ -138,9 +153,23 @@ impl Isolator {
     /// Validates the parameters and derives the mechanism.
     pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
         let mechanism = Mechanism::new(&parameters)?;
+        let masses = parameters.rod_masses();
+        let rod_gravitational_datum = if masses.are_zero() {
+            0.0
+        } else {
+            Rods::new(&mechanism, masses, [0.0; 3], [0.0; 3])
+                .map_err(|error| ParameterError {
+                    parameter: "l1",
+                    value: parameters.rod1_length,
+                    requirement: format!("the unloaded configuration must be in range: {error}"),
+                })?
+                .dynamics(parameters.gravity, &BaseMotion::default())
+                .gravitational_energy
+        };
         Ok(Self {
             parameters,
             mechanism,
+            rod_gravitational_datum,
         })
     }
 
@@ -260,6 +289,53 @@ impl Isolator {
         Ok(matrix)
     }
 
+    /// The stiffness about a static equilibrium on a base turned by
+    /// `base_pitch`: `d²V/dq²` plus the Hessian of the rods' gravitational
+    /// energy (`MODEL.md` §9; nothing to add for massless legs, whose weight
+    /// is zero, nor for the payload, whose weight does not depend on `q` in
+    /// the base frame's axes).
+    pub fn static_stiffness_matrix(&self, q: Pose, base_pitch: f64) -> Result<Matrix3, RangeError> {
+        let mut matrix = self.stiffness_matrix(q)?;
+        let masses = self.parameters.rod_masses();
+        if !masses.are_zero() {
+            let (_, hessian) = rod_weight(
+                &self.mechanism,
+                masses,
+                self.parameters.gravity,
+                q,
+                base_pitch,
+            )?;
+            for a in 0..3 {
+                for b in 0..3 {
+                    matrix[a][b] += hessian[a][b];
+                }
+            }
+        }
+        Ok(matrix)
+    }
+
+    /// The mass matrix in `q` of platform and rods for a base at rest:
+    /// `diag(m, m, I) + M_r(q)`.
+    pub fn mass_matrix(&self, q: Pose) -> Result<Matrix3, RangeError> {
+        let parameters = &self.parameters;
+        let mut matrix = [
+            [parameters.mass, 0.0, 0.0],
+            [0.0, parameters.mass, 0.0],
+            [0.0, 0.0, parameters.inertia],
+        ];
+        let masses = parameters.rod_masses();
+        if !masses.are_zero() {
+            let rods = Rods::new(&self.mechanism, masses, q, [0.0; 3])?
+                .dynamics(parameters.gravity, &BaseMotion::default());
+            for a in 0..3 {
+                for b in 0..3 {
+                    matrix[a][b] += rods.mass_matrix[a][b];
+                }
+            }
+        }
+        Ok(matrix)
+    }
+
     /// Damping matrix `C(q) = sum c_j J_ij^T J_ij` of the hinge dampers, plus the
     /// generalised dampers on the diagonal.
     pub fn damping_matrix(&self, q: Pose) -> Result<Matrix3, RangeError> {
@@ -349,6 +425,20 @@ impl Isolator {
             dissipation_power += damper_force * q_dot[axis];
         }
 
+        let masses = parameters.rod_masses();
+        if !masses.are_zero() {
+            return self.respond_with_rods(
+                platform,
+                base,
+                base_trig,
+                q,
+                q_dot,
+                elastic,
+                force,
+                dissipation_power,
+            );
+        }
+
         let fx = cos_base * force[0] - sin_base * force[1];
         let fy = sin_base * force[0] + cos_base * force[1];
         let torque = force[2];
@@ -374,6 +464,101 @@ impl Isolator {
             base_load: [-fx, -fy, -moment_about_base],
             dissipation_power,
             base_power,
+            rod_kinetic_energy: 0.0,
+            rod_gravitational_energy: 0.0,
+        })
+    }
+
+    /// The rest of [`Self::respond`] with massive rods (`MODEL.md` §9): with
+    /// `y = (Rᵀ P̈, T̈)` the platform's acceleration in the base frame's axes,
+    /// `(M_pl + M_r) y = Q − (m g Rᵀ e_y, 0) + f_r − M_r a0`, where
+    /// `q̈ = y + a0` and, for `w = (qx, qy + H)`,
+    /// `a0 = (−Rᵀ s̈ − 2 ω Ĵ q̇_xy + ω² w − ω' Ĵ w, −ω')`
+    /// (`notes/leg-inertia.md`). The base carries the momentum rate and
+    /// weight of platform and rods.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn respond_with_rods(
+        &self,
+        platform: &PlatformState,
+        base: &BaseMotion,
+        (sin_base, cos_base): (f64, f64),
+        q: Pose,
+        q_dot: [f64; 3],
+        elastic: Elastic,
+        force: [f64; 3],
+        dissipation_power: f64,
+    ) -> Result<Response, RangeError> {
+        let parameters = &self.parameters;
+        let (mass, inertia, gravity) = (parameters.mass, parameters.inertia, parameters.gravity);
+        let rods = Rods::new(&self.mechanism, parameters.rod_masses(), q, q_dot)?;
+        let RodDynamics {
+            mass_matrix: rod_mass_matrix,
+            force: rod_force,
+            kinetic_energy: rod_kinetic_energy,
+            gravitational_energy,
+        } = rods.dynamics(gravity, base);
+
+        let omega = base.velocity[2];
+        let omega_rate = base.acceleration[2];
+        let w = [q[0], q[1] + self.mechanism.height];
+        // Rᵀ s̈.
+        let base_acceleration = [
+            cos_base * base.acceleration[0] + sin_base * base.acceleration[1],
+            -sin_base * base.acceleration[0] + cos_base * base.acceleration[1],
+        ];
+        let a0 = [
+            -base_acceleration[0]
+                + 2.0 * omega * q_dot[1]
+                + omega * omega * w[0]
+                + omega_rate * w[1],
+            -base_acceleration[1] - 2.0 * omega * q_dot[0] + omega * omega * w[1]
+                - omega_rate * w[0],
+            -omega_rate,
+        ];
+        // The platform's weight in the base frame's axes: m g Rᵀ e_y.
+        let weight = [mass * gravity * sin_base, mass * gravity * cos_base, 0.0];
+        let mut matrix = rod_mass_matrix;
+        matrix[0][0] += mass;
+        matrix[1][1] += mass;
+        matrix[2][2] += inertia;
+        let rhs: [f64; 3] = std::array::from_fn(|a| {
+            force[a] - weight[a] + rod_force[a] - dot3(&rod_mass_matrix[a], &a0)
+        });
+        // M_pl + M_r is symmetric positive definite (M_pl is).
+        let y = solve_symmetric_positive3(&matrix, &rhs);
+        let acceleration = [
+            cos_base * y[0] - sin_base * y[1],
+            sin_base * y[0] + cos_base * y[1],
+            y[2],
+        ];
+        let q_ddot = [y[0] + a0[0], y[1] + a0[1], y[2] + a0[2]];
+        // What the legs put on the platform: its momentum rate plus its weight.
+        let fx = mass * acceleration[0];
+        let fy = mass * (acceleration[1] + gravity);
+        let torque = inertia * acceleration[2];
+        let (rod_load, rod_torque) = rods.momentum_rate(gravity, &q_ddot, base);
+        let lever = [
+            platform.pose[0] - base.pose[0],
+            self.mechanism.height + platform.pose[1] - base.pose[1],
+        ];
+        let moment_about_base = torque + lever[0] * fy - lever[1] * fx + rod_torque;
+        let base_load = [-(fx + rod_load[0]), -(fy + rod_load[1]), -moment_about_base];
+        let base_power = -(base_load[0] * base.velocity[0]
+            + base_load[1] * base.velocity[1]
+            + base_load[2] * base.velocity[2]);
+        Ok(Response {
+            relative_pose: q,
+            relative_velocity: q_dot,
+            elastic,
+            generalised_force: force,
+            platform_wrench: [fx, fy, torque],
+            platform_acceleration: acceleration,
+            base_load,
+            dissipation_power,
+            base_power,
+            rod_kinetic_energy,
+            rod_gravitational_energy: gravitational_energy - self.rod_gravitational_datum,
         })
     }
 
@@ -398,12 +583,28 @@ impl Isolator {
         let (sin_base, cos_base) = base_pitch.sin_cos();
         // Gravity (0, -m g) in the base frame.
         let load = [-sin_base * weight, -cos_base * weight, 0.0];
+        let masses = self.parameters.rod_masses();
+        // The rods' weight joins the payload's (`MODEL.md` §9).
+        let rods_weight = |q: Pose| -> Result<[f64; 3], RangeError> {
+            if masses.are_zero() {
+                return Ok([0.0; 3]);
+            }
+            let (force, _) = rod_weight(
+                &self.mechanism,
+                masses,
+                self.parameters.gravity,
+                q,
+                base_pitch,
+            )?;
+            Ok(force)
+        };
         let residual_at = |q: Pose| -> Result<[f64; 3], RangeError> {
             let elastic = self.elastic(q)?;
+            let rods = rods_weight(q)?;
             Ok([
-                elastic.gradient[0] - load[0],
-                elastic.gradient[1] - load[1],
-                elastic.gradient[2] - load[2],
+                elastic.gradient[0] - load[0] - rods[0],
+                elastic.gradient[1] - load[1] - rods[1],
+                elastic.gradient[2] - load[2] - rods[2],
             ])
         };
         let norm = |r: &[f64; 3]| {
@@ -427,9 +628,11 @@ impl Isolator {
         const MAX_ITERATIONS: usize = 100;
         for iteration in 0..MAX_ITERATIONS {
             if norm(&residual) <= tolerance {
-                return Ok(self.finish_equilibrium(q, iteration, norm(&residual)));
+                return Ok(self.finish_equilibrium(q, base_pitch, iteration, norm(&residual)));
             }
-            let stiffness = self.stiffness_matrix(q).map_err(|_| overloaded())?;
+            let stiffness = self
+                .static_stiffness_matrix(q, base_pitch)
+                .map_err(|_| overloaded())?;
             let Some(step) = solve3(&stiffness, &residual) else {
                 return Err(overloaded());
             };
@@ -461,12 +664,12 @@ impl Isolator {
             if step_size <= 1e-16 * self.mechanism.height
                 && norm(&residual) <= 1e-9 * weight.max(1e-300)
             {
-                return Ok(self.finish_equilibrium(q, iteration + 1, norm(&residual)));
+                return Ok(self.finish_equilibrium(q, base_pitch, iteration + 1, norm(&residual)));
             }
         }
         let residual_norm = norm(&residual);
         if residual_norm <= 1e-9 * weight {
-            return Ok(self.finish_equilibrium(q, MAX_ITERATIONS, residual_norm));
+            return Ok(self.finish_equilibrium(q, base_pitch, MAX_ITERATIONS, residual_norm));
         }
         let (capacity, _) = self.vertical_capacity();
         if cos_base * weight > capacity {
@@ -478,9 +681,15 @@ impl Isolator {
         })
     }
 
-    fn finish_equilibrium(&self, q: Pose, iterations: usize, residual: f64) -> Equilibrium {
+    fn finish_equilibrium(
+        &self,
+        q: Pose,
+        base_pitch: f64,
+        iterations: usize,
+        residual: f64,
+    ) -> Equilibrium {
         let stable = self
-            .stiffness_matrix(q)
+            .static_stiffness_matrix(q, base_pitch)
             .map(|k| is_positive_definite(&k))
             .unwrap_or(false);
         Equilibrium {
@@ -514,16 +723,24 @@ impl Isolator {
     }
 
     /// Undamped natural frequencies (Hz, ascending) of the linearisation about
-    /// relative pose `q`, with mass matrix `diag(m, m, I)`.
+    /// relative pose `q` on a level base at rest: the generalised eigenvalues of
+    /// the stiffness [`Self::static_stiffness_matrix`] against the mass matrix
+    /// [`Self::mass_matrix`] (`diag(m, m, I)` for massless legs).
     pub fn natural_frequencies(&self, q: Pose) -> Result<[f64; 3], RangeError> {
-        let stiffness = self.stiffness_matrix(q)?;
-        let scale = [
-            1.0 / self.parameters.mass.sqrt(),
-            1.0 / self.parameters.mass.sqrt(),
-            1.0 / self.parameters.inertia.sqrt(),
-        ];
-        let matrix = nalgebra::Matrix3::from_fn(|a, b| stiffness[a][b] * scale[a] * scale[b]);
-        let eigen = nalgebra::SymmetricEigen::new(matrix);
+        let stiffness = self.static_stiffness_matrix(q, 0.0)?;
+        let mass = self.mass_matrix(q)?;
+        let mass = nalgebra::Matrix3::from_fn(|a, b| mass[a][b]);
+        let stiffness = nalgebra::Matrix3::from_fn(|a, b| stiffness[a][b]);
+        // K v = λ M v with M = L Lᵀ: (L⁻¹ K L⁻ᵀ) (Lᵀ v) = λ (Lᵀ v), symmetric.
+        let Some(cholesky) = mass.cholesky() else {
+            return Ok([f64::NAN; 3]);
+        };
+        let inverse = cholesky
+            .l()
+            .try_inverse()
+            .unwrap_or_else(nalgebra::Matrix3::zeros);
+        let matrix = inverse * stiffness * inverse.transpose();
+        let eigen = nalgebra::SymmetricEigen::new(0.5 * (matrix + matrix.transpose()));
         let mut frequencies = [0.0; 3];
         for (value, eigenvalue) in frequencies.iter_mut().zip(eigen.eigenvalues.iter()) {
             *value = eigenvalue.max(0.0).sqrt() / std::f64::consts::TAU;
@@ -531,6 +748,24 @@ impl Isolator {
         frequencies.sort_by(f64::total_cmp);
         Ok(frequencies)
     }
+}
+
+/// Solves `a x = b` for a symmetric positive definite 3x3 `a` by Cholesky
+/// (no pivoting needed, no failure for such a matrix).
+fn solve_symmetric_positive3(a: &Matrix3, b: &[f64; 3]) -> [f64; 3] {
+    let l00 = a[0][0].sqrt();
+    let l10 = a[1][0] / l00;
+    let l20 = a[2][0] / l00;
+    let l11 = (a[1][1] - l10 * l10).sqrt();
+    let l21 = (a[2][1] - l20 * l10) / l11;
+    let l22 = (a[2][2] - l20 * l20 - l21 * l21).sqrt();
+    let z0 = b[0] / l00;
+    let z1 = (b[1] - l10 * z0) / l11;
+    let z2 = (b[2] - l20 * z0 - l21 * z1) / l22;
+    let x2 = z2 / l22;
+    let x1 = (z1 - l21 * x2) / l11;
+    let x0 = (z0 - l10 * x1 - l20 * x2) / l00;
+    [x0, x1, x2]
 }
 
 /// Solves `a x = b` for a 3x3 system; `None` if singular.

@@ -33,6 +33,10 @@ pub struct ResponseJacobian {
     pub leg_angles: [[f64; KNOWNS]; 12],
     /// `d V / d z` of the elastic energy.
     pub elastic_energy: [f64; KNOWNS],
+    /// `d / d z` of the rods' kinetic energy (zero for massless legs).
+    pub rod_kinetic_energy: [f64; KNOWNS],
+    /// `d / d z` of the rods' gravitational energy (zero for massless legs).
+    pub rod_gravitational_energy: [f64; KNOWNS],
 }
 
 /// Positions of the knowns in `z`.
@@ -56,6 +60,9 @@ impl Isolator {
         base: &BaseMotion,
     ) -> Result<(Response, ResponseJacobian), RangeError> {
         use known::*;
+        if !self.parameters.rod_masses().are_zero() {
+            return self.respond_with_difference_jacobian(platform, base);
+        }
         let response = self.respond(platform, base)?;
         let parameters = &self.parameters;
         let height = self.mechanism.height;
@@ -194,6 +201,92 @@ impl Isolator {
                 base_load,
                 leg_angles,
                 elastic_energy,
+                rod_kinetic_energy: [0.0; KNOWNS],
+                rod_gravitational_energy: [0.0; KNOWNS],
+            },
+        ))
+    }
+
+    /// [`Self::respond_with_jacobian`] by central differences of
+    /// [`Self::respond`], for massive rods (`MODEL.md` §9), whose exact
+    /// Jacobian would need third derivatives of the leg angles. Each known
+    /// moves by `6e-6` of its scale (1 mm, 10 mrad, 10 mm/s, 0.1 rad/s are
+    /// the scales; the state's own size where larger): truncation about
+    /// `(6e-6)² ≈ 4e-11` and rounding about `1e-16 / 6e-6 ≈ 2e-11` of each
+    /// derivative's scale. The base acceleration is held.
+    pub fn respond_with_difference_jacobian(
+        &self,
+        platform: &PlatformState,
+        base: &BaseMotion,
+    ) -> Result<(Response, ResponseJacobian), RangeError> {
+        use known::*;
+        let response = self.respond(platform, base)?;
+        let values = |response: &Response| -> [f64; 3 * 4 + 12 + 3] {
+            let mut out = [0.0; 27];
+            out[0..3].copy_from_slice(&response.relative_pose);
+            out[3..6].copy_from_slice(&response.platform_wrench);
+            out[6..9].copy_from_slice(&response.platform_acceleration);
+            out[9..12].copy_from_slice(&response.base_load);
+            for (leg, angles) in response.elastic.legs.iter().enumerate() {
+                out[12 + 3 * leg..15 + 3 * leg].copy_from_slice(&angles.angles);
+            }
+            out[24] = response.elastic.energy;
+            out[25] = response.rod_kinetic_energy;
+            out[26] = response.rod_gravitational_energy;
+            out
+        };
+        let scales: [f64; 6] = [1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-1];
+        let mut columns = [[0.0; 27]; KNOWNS];
+        for (k, column) in columns.iter_mut().enumerate() {
+            let (mut plus_platform, mut minus_platform) = (*platform, *platform);
+            let (mut plus_base, mut minus_base) = (*base, *base);
+            let (value, slot_plus, slot_minus) = match k {
+                PLATFORM_POSE..=2 => (
+                    platform.pose[k],
+                    &mut plus_platform.pose[k],
+                    &mut minus_platform.pose[k],
+                ),
+                PLATFORM_VELOCITY..=5 => (
+                    platform.velocity[k - 3],
+                    &mut plus_platform.velocity[k - 3],
+                    &mut minus_platform.velocity[k - 3],
+                ),
+                BASE_POSE..=8 => (
+                    base.pose[k - 6],
+                    &mut plus_base.pose[k - 6],
+                    &mut minus_base.pose[k - 6],
+                ),
+                _ => (
+                    base.velocity[k - 9],
+                    &mut plus_base.velocity[k - 9],
+                    &mut minus_base.velocity[k - 9],
+                ),
+            };
+            let step = 6e-6 * scales[k % 6].max(value.abs());
+            *slot_plus = value + step;
+            *slot_minus = value - step;
+            let actual = *slot_plus - *slot_minus;
+            let plus = values(&self.respond(&plus_platform, &plus_base)?);
+            let minus = values(&self.respond(&minus_platform, &minus_base)?);
+            for (entry, (p, m)) in column.iter_mut().zip(plus.iter().zip(&minus)) {
+                *entry = (p - m) / actual;
+            }
+        }
+        let rows = |offset: usize| -> Rows {
+            std::array::from_fn(|i| std::array::from_fn(|k| columns[k][offset + i]))
+        };
+        let row = |offset: usize| -> [f64; KNOWNS] { std::array::from_fn(|k| columns[k][offset]) };
+        Ok((
+            response,
+            ResponseJacobian {
+                relative_pose: rows(0),
+                platform_wrench: rows(3),
+                platform_acceleration: rows(6),
+                base_load: rows(9),
+                leg_angles: std::array::from_fn(|i| row(12 + i)),
+                elastic_energy: row(24),
+                rod_kinetic_energy: row(25),
+                rod_gravitational_energy: row(26),
             },
         ))
     }

@@ -7,7 +7,7 @@ mod jacobian;
 mod kinematics;
 mod params;
 
-pub use inertia::{rod_dynamics, rod_momentum_rate, BaseKinematics, RodDynamics, RodMasses};
+pub use inertia::{rod_dynamics, rod_momentum_rate, rod_weight, RodDynamics, RodMasses, Rods};
 pub use isolator::{
     BaseMotion, Elastic, Equilibrium, EquilibriumError, Isolator, PlatformState, Response,
 };
@@ -15,5 +15,7 @@ pub use jacobian::{known, ResponseJacobian, Rows, KNOWNS};
 pub use kinematics::{LegAngles, LegGeometry, Matrix3, Mechanism, PitchTrig, Pose, RangeError};
 pub use params::{ParameterError, Parameters, DEFAULT_HINGE_STIFFNESS};
 
+#[cfg(test)]
+mod rod_tests;
 #[cfg(test)]
 mod tests;

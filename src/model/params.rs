@@ -3,6 +3,7 @@
 //! Field names say what each quantity is; the paper's symbol is given in the
 //! doc comment because the paper and `MODEL.md` are written in those symbols.
 
+use super::inertia::RodMasses;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -36,6 +37,13 @@ pub struct Parameters {
     pub inertia: f64,
     /// `g`: gravitational acceleration (acting along -Y), m/s².
     pub gravity: f64,
+    /// `rodMass1`: mass of each rod 1, a uniform slender bar (`MODEL.md` §9), kg.
+    /// 0 (the default) is the paper's massless leg.
+    #[serde(default)]
+    pub rod1_mass: f64,
+    /// `rodMass2`: mass of each rod 2, kg; 0 by default.
+    #[serde(default)]
+    pub rod2_mass: f64,
 }
 
 /// The paper's stiffnesses `4.5, 1.5, 1.1` times the one factor that puts the
@@ -68,6 +76,8 @@ impl Default for Parameters {
             mass: 1.086,
             inertia: 2.0e-4,
             gravity: 9.81,
+            rod1_mass: 0.0,
+            rod2_mass: 0.0,
         }
     }
 }
@@ -96,6 +106,15 @@ impl fmt::Display for ParameterError {
 impl std::error::Error for ParameterError {}
 
 impl Parameters {
+    /// The rod masses of `MODEL.md` §9.
+    #[inline]
+    pub fn rod_masses(&self) -> RodMasses {
+        RodMasses {
+            rod1: self.rod1_mass,
+            rod2: self.rod2_mass,
+        }
+    }
+
     /// Checks each value on its own (finite, sign). Geometry that cannot close a
     /// leg is checked by [`crate::model::Mechanism::new`], the load capacity by
     /// [`crate::model::Isolator::static_equilibrium`].
@@ -129,6 +148,8 @@ impl Parameters {
             ("cx", self.generalised_damping[0]),
             ("cy", self.generalised_damping[1]),
             ("ctheta", self.generalised_damping[2]),
+            ("rodMass1", self.rod1_mass),
+            ("rodMass2", self.rod2_mass),
         ];
         for (parameter, value) in non_negative {
             if !(value.is_finite() && value >= 0.0) {

@@ -266,6 +266,7 @@ fn pose_conversions_round_trip_and_velocity_is_the_time_derivative() {
     let base = BaseMotion {
         pose: [0.3e-3, -0.2e-3, 0.25],
         velocity: [0.01, -0.02, 1.5],
+        acceleration: [0.0; 3],
     };
     let q = [0.4e-3, -9e-3, 0.02];
     let q_dot = [0.003, -0.004, 0.2];
@@ -337,6 +338,7 @@ fn respond_balances_power_and_passes_the_opposite_wrench_to_the_base() {
     let base = BaseMotion {
         pose: [0.1e-3, 0.2e-3, 0.1],
         velocity: [0.02, 0.01, 0.8],
+        acceleration: [0.0; 3],
     };
     let q = [0.3e-3, -10e-3, 0.02];
     let q_dot = [0.01, -0.03, 0.1];
@@ -482,6 +484,7 @@ fn jacobian_values(model: &Isolator, z: &[f64; KNOWNS]) -> Vec<f64> {
     let base = BaseMotion {
         pose: [z[6], z[7], z[8]],
         velocity: [z[9], z[10], z[11]],
+        acceleration: [0.0; 3],
     };
     let r = model.respond(&platform, &base).expect("in range");
     let mut values = Vec::new();
@@ -534,6 +537,7 @@ fn response_jacobian_matches_central_differences() {
         let base = BaseMotion {
             pose: base_pose,
             velocity: [z[9], z[10], z[11]],
+            acceleration: [0.0; 3],
         };
         let (_, jacobian) = model.respond_with_jacobian(&platform, &base).unwrap();
         let mut exact: Vec<[f64; KNOWNS]> = Vec::new();
