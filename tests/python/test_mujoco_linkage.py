@@ -1,11 +1,14 @@
 """The linkage rebuilt in MuJoCo, an independent multibody engine (examples/leg_inertia/
 mujoco_isolator.py: rods as bodies on hinge joints with the torsional springs and dampers, loops
-closed by equality constraints), against the FMU's massless-leg model.
+closed by equality constraints), against the FMU: its massless-leg model and its model with rod
+masses (MODEL.md §9, parameters rodMass1 and rodMass2).
 
 MuJoCo needs rods with mass; as they get lighter its equilibrium and natural frequencies must
-approach the massless model's: the FMU's static equilibrium and MODEL.md §7's frequencies. What
-limits the agreement at the lightest rods is MuJoCo's constraint compliance, which grows as the
-rods get lighter (the loop-closure error is reported)."""
+approach the massless model's: the FMU's static equilibrium and MODEL.md §7's frequencies. With
+rods of 0.1 g to 5 g the FMU with the same rod masses must agree with MuJoCo in equilibrium,
+frequencies and the response to a turning base. What limits the agreement is MuJoCo's
+constraint compliance, which grows as the rods get lighter (the loop-closure error is reported)
+and shrinks with its time step."""
 
 import sys
 
@@ -33,9 +36,9 @@ def geometry_from_fmu(rod_mass):
         rod_mass1=rod_mass, rod_mass2=rod_mass)
 
 
-def fmu_equilibrium():
+def fmu_equilibrium(rod_mass=0.0):
     instance = Instance("3.0")
-    instance.initialize({})
+    instance.initialize({"rodMass1": rod_mass, "rodMass2": rod_mass})
     q = instance.get("deflection.x", "deflection.y", "deflection.theta")
     instance.free()
     return q
@@ -112,3 +115,144 @@ def test_mujoco_time_response_to_a_turning_base_converges_to_the_fmu():
               f"(X, Y, theta) = {['%.1e' % d for d in differences[step]]}")
     assert np.all(differences[1e-4] < [1e-3, 5e-3, 1e-3]), differences
     assert np.all(differences[5e-5] < differences[1e-4] / 1.6), differences
+
+
+ROD_MASSES = (1e-4, 1e-3, 5e-3)  # kg per rod: 0.1 g to 5 g (the paper's structure: about 4 g per rod)
+
+
+def fmu_natural_frequencies(rod_mass):
+    """The FMU's own linearisation: the Model Exchange Jacobian d der(x) / d x (FMI 2.0
+    fmi2GetDirectionalDerivative) at the static equilibrium with the dampers off; its
+    eigenvalues are +-i omega for the three modes."""
+    import math
+
+    import numpy as np
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Model
+
+    from conftest import fmu_path
+
+    path = str(fmu_path("2.0"))
+    md = read_model_description(path)
+    unzipdir = extract(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipdir,
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="linearised")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    values = {"rodMass1": rod_mass, "rodMass2": rod_mass, "c1": 0.0, "c2": 0.0, "c3": 0.0}
+    fmu.setReal([vr[n] for n in values], list(values.values()))
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.newDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    names = ["platform.x", "platform.y", "platform.theta", "platform.vx", "platform.vy", "platform.omega"]
+    states = [vr[n] for n in names]
+    derivatives = [vr[f"der({n})"] for n in names]
+    jacobian = np.zeros((6, 6))
+    for j in range(6):
+        seed = [0.0] * 6
+        seed[j] = 1.0
+        jacobian[:, j] = fmu.getDirectionalDerivative(derivatives, states, seed)
+    fmu.terminate()
+    fmu.freeInstance()
+    return sorted(abs(lam.imag) / (2 * math.pi) for lam in np.linalg.eigvals(jacobian) if lam.imag > 0)
+
+
+@pytest.fixture(scope="module")
+def mujoco_with_rods():
+    results = {}
+    for rod_mass in ROD_MASSES:
+        linkage = mujoco_isolator.Linkage(geometry_from_fmu(rod_mass), timestep=1e-4)
+        pose, closure = linkage.settle()
+        results[rod_mass] = (pose, closure, linkage.natural_frequencies())
+    return results
+
+
+def test_fmu_with_rod_masses_has_mujocos_equilibrium(mujoco_with_rods):
+    errors = []
+    for rod_mass, (pose, closure, _) in mujoco_with_rods.items():
+        q = fmu_equilibrium(rod_mass)
+        error = abs(pose[1] - q[1]) / abs(q[1])
+        errors.append(error)
+        print(f"rods {rod_mass * 1e3:g} g: MuJoCo qy {pose[1] * 1e3:.6f} mm, FMU {q[1] * 1e3:.6f} mm, "
+              f"relative difference {error:.1e}, loop closure {closure:.1e} m")
+        assert abs(q[0]) < 1e-12 and abs(q[2]) < 1e-12, q
+        # Against the massless FMU the rods' weight moves it by 0.2 % (0.1 g) to 7 % (5 g).
+        assert abs(q[1] - fmu_equilibrium(0.0)[1]) > 100 * abs(pose[1] - q[1])
+    assert max(errors) < 3e-5, errors
+    # MuJoCo's loop closures stiffen with heavier rods: the agreement improves with the mass.
+    assert errors == sorted(errors, reverse=True), errors
+
+
+def test_fmu_with_rod_masses_has_mujocos_natural_frequencies(mujoco_with_rods):
+    for rod_mass, (_, _, mujoco_frequencies) in mujoco_with_rods.items():
+        frequencies = fmu_natural_frequencies(rod_mass)
+        assert len(frequencies) == 3, frequencies
+        differences = [abs(f - g) / g for f, g in zip(mujoco_frequencies, frequencies)]
+        shift = [abs(f - g) / g for f, g in zip(frequencies, MASSLESS_FREQUENCIES)]
+        print(f"rods {rod_mass * 1e3:g} g: FMU {['%.5f' % f for f in frequencies]} Hz, MuJoCo "
+              f"{['%.5f' % f for f in mujoco_frequencies]} Hz, relative differences "
+              f"{['%.1e' % d for d in differences]}; shift from massless {['%.1e' % d for d in shift]}")
+        assert max(differences) < 3e-4, differences
+        assert max(shift) > 10 * max(differences), (shift, differences)
+
+
+def run_turning_base(rod_mass, mujoco_steps, duration=1.0):
+    """Base pitch 0.25 rad with 0.3 / 0.2 mm translations at 1.5 Hz from equilibrium: the FMU
+    with rods (built-in harmonic excitation, exact base acceleration) against MuJoCo with the
+    same rods at each MuJoCo step. Returns the FMU's response amplitude, how far the massless
+    FMU is from the FMU with rods, and MuJoCo's difference per step, all per response amplitude."""
+    import math
+
+    import numpy as np
+    from fmpy import simulate_fmu
+
+    from conftest import fmu_path
+
+    frequency, amplitude = 1.5, np.array([0.3e-3, 0.2e-3, 0.25])
+    omega = 2 * math.pi * frequency
+
+    def base(t):
+        s, c = math.sin(omega * t), math.cos(omega * t)
+        return amplitude * s, amplitude * omega * c, -amplitude * omega * omega * s
+
+    def fmu_run(mass):
+        result = simulate_fmu(
+            fmu_path("3.0"), stop_time=duration, output_interval=1e-3,
+            start_values={"excitation.amplitudeX": amplitude[0], "excitation.amplitudeY": amplitude[1],
+                          "excitation.amplitudeTheta": amplitude[2], "excitation.fStart": frequency,
+                          "excitation.fEnd": frequency, "rodMass1": mass, "rodMass2": mass},
+            output=["platform.x", "platform.y", "platform.theta"])
+        return np.column_stack([result["platform.x"], result["platform.y"], result["platform.theta"]])
+
+    fmu = fmu_run(rod_mass)
+    response = np.ptp(fmu, axis=0) / 2
+    rods_effect = np.abs(fmu_run(0.0) - fmu).max(axis=0) / response
+    differences = {}
+    for step in mujoco_steps:
+        linkage = mujoco_isolator.MovingBaseLinkage(geometry_from_fmu(rod_mass), timestep=step)
+        linkage.settle()
+        linkage.start_moving(*base(0.0)[:2])
+        _, poses = linkage.run(base, duration, 1e-3)
+        differences[step] = np.abs(poses[: len(fmu)] - fmu).max(axis=0) / response
+        print(f"rods {rod_mass * 1e3:g} g, MuJoCo step {step:g} s: max |MuJoCo - FMU| / response "
+              f"(X, Y, theta) = {['%.1e' % d for d in differences[step]]}; the rods' own effect "
+              f"{['%.1e' % d for d in rods_effect]}")
+    return rods_effect, differences
+
+
+@pytest.mark.parametrize("rod_mass", ROD_MASSES)
+def test_fmu_with_rod_masses_follows_mujoco_under_a_turning_base(rod_mass):
+    import numpy as np
+
+    steps = (1e-4, 5e-5) if rod_mass == 1e-3 else (1e-4,)
+    rods_effect, differences = run_turning_base(rod_mass, steps)
+    # Within 1e-3 of the response (Y; 3e-4 in X and theta) at a 1e-4 s MuJoCo step, where
+    # the rods themselves change it by 0.2 % (0.1 g) to 100 % (5 g, Y).
+    assert np.all(differences[1e-4] < [3e-4, 1e-3, 3e-4]), differences
+    assert np.all(rods_effect > 10 * differences[1e-4]), (rods_effect, differences)
+    if 5e-5 in differences:
+        # What is left is MuJoCo's: halving its step (its constraints' time constant with it)
+        # cuts the difference at least in half (second order: about 4x).
+        assert np.all(differences[5e-5] < differences[1e-4] / 2), differences
