@@ -484,14 +484,8 @@ fn fmi2_structure_checks_catch_mutations() {
 #[test]
 fn fmi3_structure_checks_catch_mutations() {
     let good = fmi3_model_description();
-    // energy.kinetic's Output entry, as generated: it depends on m, I and
-    // the velocity states.
+    // energy.kinetic's Output entry, as generated (its knowns ascending).
     let vr = |var: Var| var.vr().to_string();
-    let (vx, vy, omega) = (
-        vr(Var::PlatformVx),
-        vr(Var::PlatformVy),
-        vr(Var::PlatformOmega),
-    );
     let entry = |list: &[String]| {
         format!(
             "<Output valueReference=\"{}\" dependencies=\"{}\"/>",
@@ -499,23 +493,25 @@ fn fmi3_structure_checks_catch_mutations() {
             list.join(" ")
         )
     };
-    let original = entry(&[
-        vr(Var::Mass),
-        vr(Var::Inertia),
-        vx.clone(),
-        vy.clone(),
-        omega.clone(),
-    ]);
-    // platform.ax is an output but no state: not a known.
-    let with_output = entry(&[
-        vr(Var::Mass),
-        vr(Var::Inertia),
-        vx.clone(),
-        vy.clone(),
-        omega.clone(),
-        vr(Var::PlatformAx),
-    ]);
-    let reversed = entry(&[vr(Var::Inertia), vr(Var::Mass), vx, vy, omega]);
+    let prefix = format!(
+        "<Output valueReference=\"{}\" dependencies=\"",
+        vr(Var::EnergyKinetic)
+    );
+    let listed = &good[good.find(&prefix).expect("energy.kinetic's entry") + prefix.len()..];
+    let knowns: Vec<String> = listed[..listed.find('"').unwrap()]
+        .split(' ')
+        .map(str::to_string)
+        .collect();
+    assert!(knowns.contains(&vr(Var::Mass)) && knowns.len() > 2, "{knowns:?}");
+    let original = entry(&knowns);
+    // platform.ax is an output but no state: not a known (put where it sorts).
+    let mut with_output_list = knowns.clone();
+    with_output_list.push(vr(Var::PlatformAx));
+    with_output_list.sort_by_key(|v| v.parse::<u32>().unwrap());
+    let with_output = entry(&with_output_list);
+    let mut reversed_list = knowns.clone();
+    reversed_list.swap(0, 1);
+    let reversed = entry(&reversed_list);
     let cases = [
         // An output as a known of an output.
         (original.as_str(), with_output.as_str(), "not a known"),
