@@ -428,7 +428,10 @@ fn unknowns_at(fmu: &mut Fmu, x: &[f64; 6], u: &[f64; 6]) -> Vec<f64> {
 
 #[test]
 fn directional_derivatives_match_central_differences() {
-    for version in VERSIONS {
+    // Massless legs (the exact Jacobian) and massive rods (the FMU's own
+    // central differences of the model, MODEL.md §9: here its plumbing,
+    // energies included, against differences taken through the API).
+    for (version, rod_mass) in VERSIONS.into_iter().flat_map(|v| [(v, 0.0), (v, 2e-3)]) {
         let mut fmu = Fmu::model_exchange(version, "jacobian");
         // Damping large enough that its state dependence counts; a sweep so
         // the base moves with time too.
@@ -440,6 +443,8 @@ fn directional_derivatives_match_central_differences() {
             (Var::ExcitationAmplitudeY, 0.2e-3),
             (Var::ExcitationFStart, 5.0),
             (Var::ExcitationFEnd, 5.0),
+            (Var::RodMass1, rod_mass),
+            (Var::RodMass2, 0.5 * rod_mass),
         ];
         fmu.init_with(&parameters);
         assert_eq!(fmu.update_discrete_states().0, OK);
@@ -500,7 +505,9 @@ fn directional_derivatives_match_central_differences() {
                 );
             }
         }
-        eprintln!("{version:?}: largest scaled difference directional vs central: {worst:.2e}");
+        eprintln!(
+            "{version:?}, rods {rod_mass} kg: largest scaled difference directional vs central: {worst:.2e}"
+        );
         // The adjoint is the transpose (FMI 3.0).
         if version == Version::V3 {
             unknowns_at(&mut fmu, &x, &u);
