@@ -11,6 +11,11 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 #![forbid(unsafe_code)]
 
+pub mod half_car;
 pub mod road;
 
+pub use half_car::{
+    BaseMotion, DrivenRoad, HalfCar, HalfCarParameters, HalfCarSystem, MountLoad, RoadUnderWheel,
+    WheelInputs,
+};
 pub use road::{RoadClass, RoadProfile, RoadSettings};
