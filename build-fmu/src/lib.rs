@@ -12,6 +12,7 @@ mod fmi2;
 mod fmi3;
 mod format;
 mod package;
+mod terminals;
 mod xml;
 
 use std::path::{Path, PathBuf};
@@ -20,6 +21,10 @@ pub use documentation::documentation_html;
 pub use fmi2::fmi2_model_description;
 pub use fmi3::fmi3_model_description;
 pub use package::{package, ENTRY_DOCUMENTATION, ENTRY_MODEL_DESCRIPTION};
+pub use terminals::{
+    fmi3_terminals_and_icons, Terminal, TerminalMember, ENTRY_FMI2_ICON, ENTRY_FMI3_ICON,
+    ENTRY_TERMINALS_AND_ICONS, ICON_PNG, TERMINALS, VARIABLE_KIND,
+};
 
 /// One line on what the model is, for the XML `description` attribute.
 pub const MODEL_DESCRIPTION_TEXT: &str = "Compact multi-directionally coupled vibration isolator: \
@@ -89,6 +94,14 @@ pub fn committed_model_description_path(version: FmiVersion) -> PathBuf {
     Path::new("modelDescription")
         .join(version.folder_name())
         .join("modelDescription.xml")
+}
+
+/// Where the generated FMI 3.0 `terminalsAndIcons.xml` is kept in the repository, relative to
+/// the workspace root (in the archive it is [`ENTRY_TERMINALS_AND_ICONS`]).
+pub fn committed_terminals_and_icons_path() -> PathBuf {
+    Path::new("modelDescription")
+        .join(FmiVersion::Fmi3.folder_name())
+        .join("terminalsAndIcons.xml")
 }
 
 /// The `coupled-isolator` crate's version. `build-fmu` only sees its own

@@ -10,7 +10,10 @@ use std::io;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use build_fmu::{committed_model_description_path, package, workspace_root, FmiVersion};
+use build_fmu::{
+    committed_model_description_path, committed_terminals_and_icons_path, fmi3_terminals_and_icons,
+    package, workspace_root, FmiVersion,
+};
 use coupled_isolator::logging::MODEL_IDENTIFIER;
 
 const USAGE: &str = "\
@@ -18,8 +21,9 @@ usage: build-fmu [--library PATH] [--out DIR] [--write-model-descriptions]
 
 Packages <out>/fmi2/CoupledIsolator.fmu and <out>/fmi3/CoupledIsolator.fmu
 with freshly generated model descriptions. With --write-model-descriptions it
-instead writes modelDescription/fmi2/modelDescription.xml and
-modelDescription/fmi3/modelDescription.xml in the workspace (the committed
+instead writes modelDescription/fmi2/modelDescription.xml,
+modelDescription/fmi3/modelDescription.xml and
+modelDescription/fmi3/terminalsAndIcons.xml in the workspace (the committed
 copies a test compares against; packaging never touches them, so that test
 still sees a stale file).
 
@@ -76,6 +80,10 @@ fn write_model_descriptions(root: &Path) -> Result<(), String> {
         fs::write(&path, version.model_description()).map_err(with_path(&path, "write"))?;
         println!("wrote {}", relative.display());
     }
+    let relative = committed_terminals_and_icons_path();
+    let path = root.join(&relative);
+    fs::write(&path, fmi3_terminals_and_icons()).map_err(with_path(&path, "write"))?;
+    println!("wrote {}", relative.display());
     Ok(())
 }
 

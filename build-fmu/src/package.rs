@@ -1,5 +1,7 @@
 //! The `.fmu` archive: a zip with the model description, the shared library
-//! under the standard platform folder and the documentation.
+//! under the standard platform folder, the documentation and the icon (FMI 2.0:
+//! `model.png` at the root; FMI 3.0: `terminalsAndIcons/icon.png` beside
+//! `terminalsAndIcons/terminalsAndIcons.xml`).
 
 use std::fs::{self, File};
 use std::io::{self, Write};
@@ -8,6 +10,9 @@ use std::path::Path;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+use crate::terminals::{
+    fmi3_terminals_and_icons, ENTRY_FMI2_ICON, ENTRY_FMI3_ICON, ENTRY_TERMINALS_AND_ICONS, ICON_PNG,
+};
 use crate::{documentation_html, FmiVersion};
 
 /// Zip entry of the model description.
@@ -63,19 +68,26 @@ pub fn package(version: FmiVersion, shared_library: &Path, out: &Path) -> io::Re
 
     let model_description = version.model_description();
     let documentation = documentation_html();
-    let entries: [(String, &[u8], SimpleFileOptions); 3] = [
-        (
-            ENTRY_MODEL_DESCRIPTION.to_owned(),
-            model_description.as_bytes(),
-            regular,
-        ),
-        (version.shared_library_entry(), &library, executable),
-        (
-            ENTRY_DOCUMENTATION.to_owned(),
-            documentation.as_bytes(),
-            regular,
-        ),
-    ];
+    let terminals_and_icons = fmi3_terminals_and_icons();
+    let mut entries: Vec<(&str, &[u8], SimpleFileOptions)> = vec![(
+        ENTRY_MODEL_DESCRIPTION,
+        model_description.as_bytes(),
+        regular,
+    )];
+    let library_entry = version.shared_library_entry();
+    entries.push((&library_entry, &library, executable));
+    entries.push((ENTRY_DOCUMENTATION, documentation.as_bytes(), regular));
+    match version {
+        FmiVersion::Fmi2 => entries.push((ENTRY_FMI2_ICON, ICON_PNG, regular)),
+        FmiVersion::Fmi3 => {
+            entries.push((
+                ENTRY_TERMINALS_AND_ICONS,
+                terminals_and_icons.as_bytes(),
+                regular,
+            ));
+            entries.push((ENTRY_FMI3_ICON, ICON_PNG, regular));
+        }
+    }
     for (name, contents, options) in entries {
         archive.start_file(name, options).map_err(zip_error)?;
         archive.write_all(contents)?;

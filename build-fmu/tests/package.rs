@@ -5,7 +5,8 @@ use std::io::Read;
 use std::path::Path;
 
 use build_fmu::{
-    documentation_html, package, FmiVersion, ENTRY_DOCUMENTATION, ENTRY_MODEL_DESCRIPTION,
+    documentation_html, fmi3_terminals_and_icons, package, FmiVersion, ENTRY_DOCUMENTATION,
+    ENTRY_FMI2_ICON, ENTRY_FMI3_ICON, ENTRY_MODEL_DESCRIPTION, ENTRY_TERMINALS_AND_ICONS, ICON_PNG,
 };
 use zip::{CompressionMethod, ZipArchive};
 
@@ -38,23 +39,34 @@ fn entries(fmu: &Path) -> Vec<(String, Vec<u8>, CompressionMethod)> {
 #[test]
 fn archives_hold_the_standard_paths() {
     let directory = tempfile::tempdir().expect("temp dir");
-    for (version, binary) in [
-        (FmiVersion::Fmi2, "binaries/linux64/CoupledIsolator.so"),
-        (FmiVersion::Fmi3, "binaries/x86_64-linux/CoupledIsolator.so"),
+    // FMI 2.0.x section 2.3: model.png at the root; FMI 3.0.2 sections 2.4.9 and 2.5.1: the
+    // icon and the terminals under terminalsAndIcons/.
+    for (version, binary, extra) in [
+        (
+            FmiVersion::Fmi2,
+            "binaries/linux64/CoupledIsolator.so",
+            &[ENTRY_FMI2_ICON][..],
+        ),
+        (
+            FmiVersion::Fmi3,
+            "binaries/x86_64-linux/CoupledIsolator.so",
+            &[ENTRY_TERMINALS_AND_ICONS, ENTRY_FMI3_ICON][..],
+        ),
     ] {
         let fmu = package_into(directory.path(), version);
         let found = entries(&fmu);
         let names: Vec<&str> = found.iter().map(|(name, _, _)| name.as_str()).collect();
-        assert_eq!(
-            names,
-            [ENTRY_MODEL_DESCRIPTION, binary, ENTRY_DOCUMENTATION]
-        );
+        let mut expected = vec![ENTRY_MODEL_DESCRIPTION, binary, ENTRY_DOCUMENTATION];
+        expected.extend_from_slice(extra);
+        assert_eq!(names, expected);
         assert!(names.iter().all(|name| !name.contains('\\')));
         for (name, contents, compression) in &found {
             assert_eq!(*compression, CompressionMethod::Deflated, "{name}");
             let expected = match name.as_str() {
                 ENTRY_MODEL_DESCRIPTION => version.model_description().into_bytes(),
                 ENTRY_DOCUMENTATION => documentation_html().into_bytes(),
+                ENTRY_TERMINALS_AND_ICONS => fmi3_terminals_and_icons().into_bytes(),
+                ENTRY_FMI2_ICON | ENTRY_FMI3_ICON => ICON_PNG.to_vec(),
                 _ => DUMMY_LIBRARY.to_vec(),
             };
             assert!(*contents == expected, "{name} differs");

@@ -1,0 +1,181 @@
+//! The FMI 3.0 `terminalsAndIcons/terminalsAndIcons.xml` (FMI 3.0.2 §2.4.9 "Terminals and
+//! Icons", schema `fmi3TerminalsAndIcons.xsd` / `fmi3Terminal.xsd`): the isolator's two planar
+//! mechanical flanges as terminals, and the extent of the FMU icon.
+//!
+//! - `base`: where the isolator stands on the vehicle or airframe. Its members are the base
+//!   motion the FMU takes (`base.x .y .theta .vx .vy .omega`, inputs) and the load it puts on the
+//!   base (`base.fx .fy .torque`, outputs): everything a carrier needs for two-way coupling.
+//!   `matchingRule="plug"` (§2.4.9, Table "Predefined matching rules": matched by `memberName`,
+//!   connect only if all members are present), because a carrier that supplies the motion but
+//!   does not take the load back would silently drop the coupling.
+//! - `platform`: the platform's motion (`platform.x ... .alpha`, outputs). `matchingRule="bus"`:
+//!   a consumer may take only some members (a sensor model reading the accelerations).
+//!
+//! Every member has `variableKind="signal"` (values in connected terminals are equal): the pairs
+//! are causal input/output exchanges. The load is the force *the isolator puts on the base*, which
+//! the carrier takes as an input of the same meaning, so equality is the right rule; `inflow` /
+//! `outflow` would ask an importer to apply Kirchhoff's law (flows summing to zero), which is not
+//! how a causal co-simulation coupling is wired. Member names are the variable names without the
+//! terminal prefix, the scheme §2.4.9 suggests (`<ModelVariable name> = <terminalName>.<memberName>`).
+//! `terminalKind` is vendor-specific, so it starts with `_` and the model name (§2.4.9: "Vendor
+//! specific terminal kinds should start with `_vendorName` or `_toolName`"); a carrier FMU
+//! (phase 2: the vehicle) declares a terminal of the same kind with the same member names.
+
+use std::io;
+
+use coupled_isolator::variables::{Var, VARIABLES};
+
+use crate::xml::{document, element_with_children, empty_element, Attributes, XmlWriter};
+
+/// Entry of the FMU icon in an FMI 3.0 archive (FMI 3.0.2 §2.4.9 "Icon" and §2.5.1, Figure
+/// "Structure of the ZIP file of an FMU").
+pub const ENTRY_FMI3_ICON: &str = "terminalsAndIcons/icon.png";
+/// Entry of the terminals file in an FMI 3.0 archive (FMI 3.0.2 §2.4.9).
+pub const ENTRY_TERMINALS_AND_ICONS: &str = "terminalsAndIcons/terminalsAndIcons.xml";
+/// Entry of the FMU icon in an FMI 2.0 archive (FMI 2.0.x §2.3 "FMU Distribution": `model.png`,
+/// "Optional image file of FMU icon", at the archive root).
+pub const ENTRY_FMI2_ICON: &str = "model.png";
+
+/// The icon: 128×128 px PNG drawn by `scripts/draw-icon.py` (base, four two-rod legs with their
+/// hinges, platform, payload).
+pub const ICON_PNG: &[u8] = include_bytes!("../assets/model.png");
+
+/// One member of a terminal: its `memberName` and the variable it stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TerminalMember {
+    /// `memberName`, unique within the terminal.
+    pub member_name: &'static str,
+    /// The variable (`variableName` is its name in the variable table).
+    pub variable: Var,
+}
+
+impl TerminalMember {
+    /// The `variableName`: the variable's name in `coupled_isolator::variables::VARIABLES`.
+    pub fn variable_name(&self) -> &'static str {
+        VARIABLES[self.variable as usize].name
+    }
+}
+
+/// One `<Terminal>`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Terminal {
+    /// `name`, unique on its level.
+    pub name: &'static str,
+    /// `matchingRule`: `plug`, `bus`, `sequence` or `none` (§2.4.9).
+    pub matching_rule: &'static str,
+    /// `terminalKind`.
+    pub terminal_kind: &'static str,
+    /// `description`.
+    pub description: &'static str,
+    /// The members, in order.
+    pub members: &'static [TerminalMember],
+}
+
+/// `variableKind` of every member (see the module documentation).
+pub const VARIABLE_KIND: &str = "signal";
+
+const fn member(member_name: &'static str, variable: Var) -> TerminalMember {
+    TerminalMember {
+        member_name,
+        variable,
+    }
+}
+
+/// The isolator's terminals.
+pub const TERMINALS: [Terminal; 2] = [
+    Terminal {
+        name: "base",
+        matching_rule: "plug",
+        terminal_kind: "_CoupledIsolator.PlanarFlangeWithLoad",
+        description: "Planar mechanical flange where the isolator stands: base pose and velocity \
+                      in (X right, Y up, theta counter-clockwise), the load the isolator puts on \
+                      the base out (inertial frame, about the base reference point)",
+        members: &[
+            member("x", Var::BaseX),
+            member("y", Var::BaseY),
+            member("theta", Var::BaseTheta),
+            member("vx", Var::BaseVx),
+            member("vy", Var::BaseVy),
+            member("omega", Var::BaseOmega),
+            member("fx", Var::BaseFx),
+            member("fy", Var::BaseFy),
+            member("torque", Var::BaseTorque),
+        ],
+    },
+    Terminal {
+        name: "platform",
+        matching_rule: "bus",
+        terminal_kind: "_CoupledIsolator.PlanarMotion",
+        description: "Planar motion of the platform (absolute pose, velocity, acceleration)",
+        members: &[
+            member("x", Var::PlatformX),
+            member("y", Var::PlatformY),
+            member("theta", Var::PlatformTheta),
+            member("vx", Var::PlatformVx),
+            member("vy", Var::PlatformVy),
+            member("omega", Var::PlatformOmega),
+            member("ax", Var::PlatformAx),
+            member("ay", Var::PlatformAy),
+            member("alpha", Var::PlatformAlpha),
+        ],
+    },
+];
+
+/// The `terminalsAndIcons.xml` text. Deterministic.
+pub fn fmi3_terminals_and_icons() -> String {
+    document(|writer| {
+        element_with_children(
+            writer,
+            "fmiTerminalsAndIcons",
+            // §2.4.9: must equal the fmiVersion of the modelDescription.xml.
+            &vec![("fmiVersion", "3.0".to_owned())],
+            |writer| {
+                graphical_representation(writer)?;
+                element_with_children(writer, "Terminals", &vec![], |writer| {
+                    TERMINALS
+                        .iter()
+                        .try_for_each(|terminal| write_terminal(writer, terminal))
+                })
+            },
+        )
+    })
+}
+
+/// The default coordinate system (-100..100, 0.1 mm per unit: a 20 mm icon) with the icon
+/// filling it.
+fn graphical_representation(writer: &mut XmlWriter) -> io::Result<()> {
+    element_with_children(writer, "GraphicalRepresentation", &vec![], |writer| {
+        let extent = || -> Attributes {
+            vec![
+                ("x1", "-100".to_owned()),
+                ("y1", "-100".to_owned()),
+                ("x2", "100".to_owned()),
+                ("y2", "100".to_owned()),
+            ]
+        };
+        let mut coordinate_system = extent();
+        coordinate_system.push(("suggestedScalingFactorTo_mm", "0.1".to_owned()));
+        empty_element(writer, "CoordinateSystem", &coordinate_system)?;
+        empty_element(writer, "Icon", &extent())
+    })
+}
+
+fn write_terminal(writer: &mut XmlWriter, terminal: &Terminal) -> io::Result<()> {
+    let attributes: Attributes = vec![
+        ("name", terminal.name.to_owned()),
+        ("matchingRule", terminal.matching_rule.to_owned()),
+        ("terminalKind", terminal.terminal_kind.to_owned()),
+        ("description", terminal.description.to_owned()),
+    ];
+    element_with_children(writer, "Terminal", &attributes, |writer| {
+        for member in terminal.members {
+            let attributes: Attributes = vec![
+                ("variableName", member.variable_name().to_owned()),
+                ("memberName", member.member_name.to_owned()),
+                ("variableKind", VARIABLE_KIND.to_owned()),
+            ];
+            empty_element(writer, "TerminalMemberVariable", &attributes)?;
+        }
+        Ok(())
+    })
+}
