@@ -460,12 +460,19 @@ def resonance_and_isolation(f, T, f_min=0.5):
     return f[i], T[i], float(f_iso)
 
 
-def fundamental(t, signal, frequency):
-    """Amplitude of the component at `frequency` (least-squares fit of offset, cos, sin)."""
+def complex_fundamental(t, signal, frequency):
+    """The component at `frequency` as a complex amplitude c with signal ~ Im(c e^{i w t}) + offset
+    (least-squares fit of offset, cos, sin): a base motion A sin(w t) has c = A, so the ratio of
+    two such amplitudes is the complex transmissibility (its sign and phase included)."""
     w = 2 * np.pi * frequency
     A = np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)])
     coef, *_ = np.linalg.lstsq(A, signal, rcond=None)
-    return float(np.hypot(coef[1], coef[2]))
+    return complex(coef[2], coef[1])
+
+
+def fundamental(t, signal, frequency):
+    """Amplitude of the component at `frequency` (least-squares fit of offset, cos, sin)."""
+    return abs(complex_fundamental(t, signal, frequency))
 
 
 def dwell(fmu, frequency, amplitudes, axes=None, settle=6.0, periods=6, min_window=1.5, extra=None):
@@ -521,3 +528,48 @@ def paper_metrics(f, T_test, T_ref, f_min=0.5):
         "RMSE": rmse,
         "NRMSE_pct": float(rmse / (b.max() - b.min()) * 100),
     }
+
+
+# --------------------------------------------------------------------------------------------
+# Linearisation through Model Exchange
+
+
+STATE_NAMES = ["platform.x", "platform.y", "platform.theta", "platform.vx", "platform.vy", "platform.omega"]
+
+
+def linearised_frequencies(path, start_values=None):
+    """Undamped natural frequencies (Hz, ascending) from the FMU's own linearisation: the Model
+    Exchange Jacobian d der(x) / d x (fmi2GetDirectionalDerivative of the FMI 2.0 FMU at `path`)
+    at the static equilibrium, with the hinge dampers set to 0 (their eigenvalues are then
+    +-i omega). `start_values` are set before initialization (rod masses, payload, ...)."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Model
+
+    md = read_model_description(str(path))
+    unzipdir = extract(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipdir,
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="linearised")
+    fmu.instantiate()
+    try:
+        fmu.setupExperiment(startTime=0.0)
+        values = {**(start_values or {}), "c1": 0.0, "c2": 0.0, "c3": 0.0}
+        fmu.setReal([vr[n] for n in values], [float(v) for v in values.values()])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.newDiscreteStates()
+        fmu.enterContinuousTimeMode()
+        states = [vr[n] for n in STATE_NAMES]
+        derivatives = [vr[f"der({n})"] for n in STATE_NAMES]
+        jacobian = np.zeros((6, 6))
+        for j in range(6):
+            seed = [0.0] * 6
+            seed[j] = 1.0
+            jacobian[:, j] = fmu.getDirectionalDerivative(derivatives, states, seed)
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+        import shutil
+
+        shutil.rmtree(unzipdir, ignore_errors=True)
+    return sorted(abs(lam.imag) / (2 * math.pi) for lam in np.linalg.eigvals(jacobian) if lam.imag > 0)

@@ -69,6 +69,16 @@ pub struct Response {
     pub rod_gravitational_energy: f64,
 }
 
+/// The legs' part of one evaluation (see [`Isolator::leg_forces`]).
+struct LegForces {
+    base_trig: (f64, f64),
+    q: Pose,
+    q_dot: [f64; 3],
+    elastic: Elastic,
+    force: [f64; 3],
+    dissipation_power: f64,
+}
+
 /// Why no static equilibrium was found.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EquilibriumError {
@@ -396,48 +406,18 @@ impl Isolator {
         base: &BaseMotion,
     ) -> Result<Response, RangeError> {
         let parameters = &self.parameters;
-        // The base pitch's sine and cosine serve the pose, the velocity and the force rotation.
-        let base_trig = base.pose[2].sin_cos();
-        let (sin_base, cos_base) = base_trig;
-        let q = self.relative_pose_turned(&platform.pose, &base.pose, base_trig);
-        let q_dot = self.relative_velocity_turned(&q, platform, base, base_trig);
-        let elastic = self.elastic(q)?;
-
-        let mut force = [
-            -elastic.gradient[0],
-            -elastic.gradient[1],
-            -elastic.gradient[2],
-        ];
-        let mut dissipation_power = 0.0;
-        for leg in &elastic.legs {
-            for hinge in 0..3 {
-                let rate = dot3(&leg.gradient[hinge], &q_dot);
-                let moment = parameters.hinge_damping[hinge] * rate;
-                dissipation_power += moment * rate;
-                for (axis, value) in force.iter_mut().enumerate() {
-                    *value -= moment * leg.gradient[hinge][axis];
-                }
-            }
+        // Decided first, so that the massless path is the paper's model as it was, alone.
+        if !parameters.rod_masses().are_zero() {
+            return self.respond_with_rods(platform, base);
         }
-        for axis in 0..3 {
-            let damper_force = parameters.generalised_damping[axis] * q_dot[axis];
-            force[axis] -= damper_force;
-            dissipation_power += damper_force * q_dot[axis];
-        }
-
-        let masses = parameters.rod_masses();
-        if !masses.are_zero() {
-            return self.respond_with_rods(
-                platform,
-                base,
-                base_trig,
-                q,
-                q_dot,
-                elastic,
-                force,
-                dissipation_power,
-            );
-        }
+        let LegForces {
+            base_trig: (sin_base, cos_base),
+            q,
+            q_dot,
+            elastic,
+            force,
+            dissipation_power,
+        } = self.leg_forces(platform, base)?;
 
         let fx = cos_base * force[0] - sin_base * force[1];
         let fy = sin_base * force[0] + cos_base * force[1];
@@ -469,27 +449,75 @@ impl Isolator {
         })
     }
 
-    /// The rest of [`Self::respond`] with massive rods (`MODEL.md` §9): with
+    /// What the legs' springs and dampers do at a platform state on a moving
+    /// base: relative pose and velocity, elastic state, the generalised force
+    /// `Q = -dV/dq - C(q) q̇` and the dissipated power.
+    #[inline(always)]
+    fn leg_forces(
+        &self,
+        platform: &PlatformState,
+        base: &BaseMotion,
+    ) -> Result<LegForces, RangeError> {
+        let parameters = &self.parameters;
+        // The base pitch's sine and cosine serve the pose, the velocity and the force rotation.
+        let base_trig = base.pose[2].sin_cos();
+        let q = self.relative_pose_turned(&platform.pose, &base.pose, base_trig);
+        let q_dot = self.relative_velocity_turned(&q, platform, base, base_trig);
+        let elastic = self.elastic(q)?;
+
+        let mut force = [
+            -elastic.gradient[0],
+            -elastic.gradient[1],
+            -elastic.gradient[2],
+        ];
+        let mut dissipation_power = 0.0;
+        for leg in &elastic.legs {
+            for hinge in 0..3 {
+                let rate = dot3(&leg.gradient[hinge], &q_dot);
+                let moment = parameters.hinge_damping[hinge] * rate;
+                dissipation_power += moment * rate;
+                for (axis, value) in force.iter_mut().enumerate() {
+                    *value -= moment * leg.gradient[hinge][axis];
+                }
+            }
+        }
+        for axis in 0..3 {
+            let damper_force = parameters.generalised_damping[axis] * q_dot[axis];
+            force[axis] -= damper_force;
+            dissipation_power += damper_force * q_dot[axis];
+        }
+        Ok(LegForces {
+            base_trig,
+            q,
+            q_dot,
+            elastic,
+            force,
+            dissipation_power,
+        })
+    }
+
+    /// [`Self::respond`] with massive rods (`MODEL.md` §9): with
     /// `y = (Rᵀ P̈, T̈)` the platform's acceleration in the base frame's axes,
     /// `(M_pl + M_r) y = Q − (m g Rᵀ e_y, 0) + f_r − M_r a0`, where
     /// `q̈ = y + a0` and, for `w = (qx, qy + H)`,
     /// `a0 = (−Rᵀ s̈ − 2 ω Ĵ q̇_xy + ω² w − ω' Ĵ w, −ω')`
     /// (`notes/leg-inertia.md`). The base carries the momentum rate and
     /// weight of platform and rods.
-    #[allow(clippy::too_many_arguments)]
     #[inline(never)]
     fn respond_with_rods(
         &self,
         platform: &PlatformState,
         base: &BaseMotion,
-        (sin_base, cos_base): (f64, f64),
-        q: Pose,
-        q_dot: [f64; 3],
-        elastic: Elastic,
-        force: [f64; 3],
-        dissipation_power: f64,
     ) -> Result<Response, RangeError> {
         let parameters = &self.parameters;
+        let LegForces {
+            base_trig: (sin_base, cos_base),
+            q,
+            q_dot,
+            elastic,
+            force,
+            dissipation_power,
+        } = self.leg_forces(platform, base)?;
         let (mass, inertia, gravity) = (parameters.mass, parameters.inertia, parameters.gravity);
         let rods = Rods::new(&self.mechanism, parameters.rod_masses(), q, q_dot)?;
         let RodDynamics {

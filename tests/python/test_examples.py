@@ -189,3 +189,39 @@ def test_paper_metrics_follow_eqs_14_to_18():
     rmse = float(np.sqrt(np.mean((test - ref) ** 2)))
     assert m["RMSE"] == pytest.approx(rmse)
     assert m["NRMSE_pct"] == pytest.approx(rmse / (ref.max() - ref.min()) * 100)
+
+
+# Leg mass (issue 8) -------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def leg_mass(tmp_path_factory):
+    return run_study("leg_mass", "3", tmp_path_factory)
+
+
+def test_leg_mass_study_separates_the_rods_weight_from_their_inertia(leg_mass):
+    out, r, _ = leg_mass
+    cases = r["cases"]
+    massless = cases["massless"]
+    for f, f0 in zip(massless["natural_frequencies_hz"], (1.45487, 3.52329, 7.65904)):  # MODEL.md §7
+        assert f == pytest.approx(f0, rel=1e-5)
+    # The paper's structure mass (5.99 % of the payload) on the eight rods, by length.
+    m1, m2 = r["structure_rod_masses_kg"]
+    assert 4 * (m1 + m2) == pytest.approx(0.0599 * 1.086, rel=1e-12)
+    # Trimming the payload puts the platform back at the massless static deflection ...
+    for name in ("1 g rods, payload trimmed", "structure on rods, payload trimmed"):
+        assert cases[name]["static_qy_mm"] == pytest.approx(massless["static_qy_mm"], rel=1e-7)
+        assert cases[name]["start_values"]["m"] < 1.086
+    # ... and then 1 g rods move the natural frequencies by less than 0.5 % (MODEL.md §9), while
+    # untrimmed their weight moves the vertical one by 7 % along the QZS curve.
+    trimmed = cases["1 g rods, payload trimmed"]["natural_frequencies_hz"]
+    untrimmed = cases["1 g rods"]["natural_frequencies_hz"]
+    assert max(abs(f - f0) / f0 for f, f0 in zip(trimmed, massless["natural_frequencies_hz"])) < 5e-3
+    assert untrimmed[0] / massless["natural_frequencies_hz"][0] - 1 > 0.05
+    # The structure's mass on the rods stiffens the vertical mode by half (weight) ...
+    assert cases["structure on rods"]["natural_frequencies_hz"][0] > 1.4 * massless["natural_frequencies_hz"][0]
+    # ... and the coupled pitch-from-horizontal response at 3 Hz is visibly changed by the rods.
+    at = lambda name: cases[name]["pitch_per_base_x_magnitude_rad_per_m"]
+    assert abs(at("1 g rods") / at("massless") - 1) > 0.1
+    assert (out / "leg_mass.png").stat().st_size > 10_000
+    assert (out / "dwell.csv").read_text().count("\n") == 1 + 5 * 3

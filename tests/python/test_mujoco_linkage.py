@@ -121,42 +121,14 @@ ROD_MASSES = (1e-4, 1e-3, 5e-3)  # kg per rod: 0.1 g to 5 g (the paper's structu
 
 
 def fmu_natural_frequencies(rod_mass):
-    """The FMU's own linearisation: the Model Exchange Jacobian d der(x) / d x (FMI 2.0
-    fmi2GetDirectionalDerivative) at the static equilibrium with the dampers off; its
-    eigenvalues are +-i omega for the three modes."""
-    import math
-
-    import numpy as np
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Model
+    """The FMU's own linearisation (examples/common.py: the Model Exchange Jacobian at the
+    static equilibrium, dampers off)."""
+    sys.path.insert(0, str(ROOT / "examples"))
+    import common
 
     from conftest import fmu_path
 
-    path = str(fmu_path("2.0"))
-    md = read_model_description(path)
-    unzipdir = extract(path)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipdir,
-                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="linearised")
-    fmu.instantiate()
-    fmu.setupExperiment(startTime=0.0)
-    values = {"rodMass1": rod_mass, "rodMass2": rod_mass, "c1": 0.0, "c2": 0.0, "c3": 0.0}
-    fmu.setReal([vr[n] for n in values], list(values.values()))
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
-    fmu.newDiscreteStates()
-    fmu.enterContinuousTimeMode()
-    names = ["platform.x", "platform.y", "platform.theta", "platform.vx", "platform.vy", "platform.omega"]
-    states = [vr[n] for n in names]
-    derivatives = [vr[f"der({n})"] for n in names]
-    jacobian = np.zeros((6, 6))
-    for j in range(6):
-        seed = [0.0] * 6
-        seed[j] = 1.0
-        jacobian[:, j] = fmu.getDirectionalDerivative(derivatives, states, seed)
-    fmu.terminate()
-    fmu.freeInstance()
-    return sorted(abs(lam.imag) / (2 * math.pi) for lam in np.linalg.eigvals(jacobian) if lam.imag > 0)
+    return common.linearised_frequencies(fmu_path("2.0"), {"rodMass1": rod_mass, "rodMass2": rod_mass})
 
 
 @pytest.fixture(scope="module")
