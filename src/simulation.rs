@@ -557,28 +557,36 @@ mod tests {
         )
     }
 
-    #[test]
-    fn undamped_free_motion_conserves_energy_over_ten_seconds() {
+    /// Undamped free motion from the displaced start on a resting base:
+    /// the largest drift of the total energy, the total energy and the runs.
+    fn undamped_drift(parameters: Parameters, seconds: f64) -> (f64, f64, Vec<Simulation>) {
         let parameters = Parameters {
             hinge_damping: [0.0; 3],
-            ..Parameters::default()
+            ..parameters
         };
         let runs = simulate(
             parameters,
             settings([0.0; 3]),
             adaptive(1e-13, 1e-15),
             None,
-            10.0,
+            seconds,
             1e-2,
         );
         let (initial, _) = total_energy(&runs[0]);
-        let mut worst: f64 = 0.0;
-        let mut kinetic_max: f64 = 0.0;
-        for simulation in &runs {
-            let (energy, _) = total_energy(simulation);
-            worst = worst.max((energy - initial).abs());
-            kinetic_max = kinetic_max.max(simulation.evaluate().unwrap().kinetic_energy);
-        }
+        let worst = runs
+            .iter()
+            .map(|simulation| (total_energy(simulation).0 - initial).abs())
+            .fold(0.0, f64::max);
+        (worst, initial, runs)
+    }
+
+    #[test]
+    fn undamped_free_motion_conserves_energy_over_ten_seconds() {
+        let (worst, initial, runs) = undamped_drift(Parameters::default(), 10.0);
+        let kinetic_max = runs
+            .iter()
+            .map(|simulation| simulation.evaluate().unwrap().kinetic_energy)
+            .fold(0.0, f64::max);
         // Relative to the total energy (elastic + gravitational + kinetic).
         assert!(
             worst <= 1e-9 * initial.abs(),
@@ -671,27 +679,11 @@ mod tests {
     /// load all enter consistently.
     #[test]
     fn undamped_motion_with_massive_rods_conserves_energy() {
-        let parameters = with_rods(Parameters {
-            hinge_damping: [0.0; 3],
-            ..Parameters::default()
-        });
-        let runs = simulate(
-            parameters,
-            settings([0.0; 3]),
-            adaptive(1e-13, 1e-15),
-            None,
-            5.0,
-            1e-2,
-        );
-        let (initial, _) = total_energy(&runs[0]);
-        let mut worst: f64 = 0.0;
-        let mut rod_kinetic_max: f64 = 0.0;
-        for simulation in &runs {
-            let (energy, _) = total_energy(simulation);
-            worst = worst.max((energy - initial).abs());
-            let response = simulation.evaluate().unwrap().response;
-            rod_kinetic_max = rod_kinetic_max.max(response.rod_kinetic_energy);
-        }
+        let (worst, initial, runs) = undamped_drift(with_rods(Parameters::default()), 5.0);
+        let rod_kinetic_max = runs
+            .iter()
+            .map(|simulation| simulation.evaluate().unwrap().response.rod_kinetic_energy)
+            .fold(0.0, f64::max);
         assert!(
             worst <= 1e-9 * initial.abs(),
             "energy drift {worst:.3e} J of {initial:.6e} J"

@@ -510,14 +510,9 @@ impl Isolator {
         base: &BaseMotion,
     ) -> Result<Response, RangeError> {
         let parameters = &self.parameters;
-        let LegForces {
-            base_trig: (sin_base, cos_base),
-            q,
-            q_dot,
-            elastic,
-            force,
-            dissipation_power,
-        } = self.leg_forces(platform, base)?;
+        let legs = self.leg_forces(platform, base)?;
+        let (sin_base, cos_base) = legs.base_trig;
+        let (q, q_dot, force) = (legs.q, legs.q_dot, legs.force);
         let (mass, inertia, gravity) = (parameters.mass, parameters.inertia, parameters.gravity);
         let rods = Rods::new(&self.mechanism, parameters.rod_masses(), q, q_dot)?;
         let RodDynamics {
@@ -578,12 +573,12 @@ impl Isolator {
         Ok(Response {
             relative_pose: q,
             relative_velocity: q_dot,
-            elastic,
+            elastic: legs.elastic,
             generalised_force: force,
             platform_wrench: [fx, fy, torque],
             platform_acceleration: acceleration,
             base_load,
-            dissipation_power,
+            dissipation_power: legs.dissipation_power,
             base_power,
             rod_kinetic_energy,
             rod_gravitational_energy: gravitational_energy - self.rod_gravitational_datum,
