@@ -293,10 +293,31 @@ impl Simulation {
     /// added to the base work, so the energy balance stays closed.
     pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
         let had_history = !self.history.is_empty();
-        let pose_before = self.base_motion(self.time).pose;
+        if self.continuous_inputs.is_some() {
+            // Model Exchange: the trajectory does not move the base.
+            self.record_and_reconstruct(inputs, derivatives);
+            return;
+        }
+        // The base pose now is the trajectory's plus the sweep's, and the
+        // sweep is the same before and after: where the trajectories agree
+        // at this instant the poses do (the sweep's sin_cos is not needed),
+        // and where they differ the sums are compared as before.
+        let trajectory_before = self.trajectory.at(self.time).0;
         self.record_and_reconstruct(inputs, derivatives);
-        let pose_after = self.base_motion(self.time).pose;
-        if had_history && pose_after != pose_before {
+        let trajectory_after = self.trajectory.at(self.time).0;
+        if !had_history || trajectory_after == trajectory_before {
+            return;
+        }
+        let sweep = &self.base_settings.sweep;
+        let (mut pose_before, mut pose_after) = (trajectory_before, trajectory_after);
+        if sweep.is_active() {
+            let displacement = sweep.at(self.time - self.start_time).displacement;
+            for axis in 0..3 {
+                pose_before[axis] += displacement[axis];
+                pose_after[axis] += displacement[axis];
+            }
+        }
+        if pose_after != pose_before {
             let platform = self.platform().pose;
             let energy = |base_pose: &[f64; 3]| {
                 let q = self.isolator.relative_pose(&platform, base_pose);
