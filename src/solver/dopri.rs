@@ -110,6 +110,21 @@ pub struct DormandPrince45<const N: usize> {
     /// Most steps (accepted and rejected) one call may take.
     #[serde(default = "unlimited")]
     max_steps_per_call: u64,
+    /// Whether the fixed settings (tolerances, step limits) passed
+    /// [`DormandPrince45::validate`] already: they change only in the
+    /// builders, which clear this. A deserialized copy checks them again.
+    #[serde(skip)]
+    settings_valid: Checked,
+}
+
+/// A validation already done; equal to any other (a cache, not data).
+#[derive(Debug, Clone, Copy, Default)]
+struct Checked(bool);
+
+impl PartialEq for Checked {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 fn unlimited() -> u64 {
@@ -143,6 +158,7 @@ impl<const N: usize> DormandPrince45<N> {
             system_unchanged: false,
             dense: None,
             max_steps_per_call: u64::MAX,
+            settings_valid: Checked(false),
         }
     }
 
@@ -169,6 +185,7 @@ impl<const N: usize> DormandPrince45<N> {
     #[must_use]
     pub fn with_min_step(mut self, min_step: f64) -> Self {
         self.min_step = min_step;
+        self.settings_valid = Checked(false);
         self
     }
 
@@ -212,13 +229,27 @@ impl<const N: usize> DormandPrince45<N> {
         self.previous_error_norm = ERROR_NORM_FLOOR;
     }
 
-    fn validate(&self, t_start: f64, t_end: f64) -> Result<(), &'static str> {
+    fn validate(&mut self, t_start: f64, t_end: f64) -> Result<(), &'static str> {
         if !t_start.is_finite() || !t_end.is_finite() {
             return Err("start and end times must be finite");
         }
         if t_end < t_start {
             return Err("end time is before start time");
         }
+        if !self.settings_valid.0 {
+            self.validate_settings()?;
+            self.settings_valid = Checked(true);
+        }
+        if let Some(h) = self.step_proposal {
+            if !(h > 0.0 && h.is_finite()) {
+                return Err("initial step must be finite and > 0");
+            }
+        }
+        Ok(())
+    }
+
+    /// The checks of [`DormandPrince45::validate`] on the fixed settings.
+    fn validate_settings(&self) -> Result<(), &'static str> {
         if !(self.rtol >= 0.0 && self.rtol.is_finite()) {
             return Err("relative tolerance must be finite and >= 0");
         }
@@ -230,11 +261,6 @@ impl<const N: usize> DormandPrince45<N> {
         }
         if !(self.min_step >= 0.0 && self.min_step.is_finite()) {
             return Err("minimum step must be finite and >= 0");
-        }
-        if let Some(h) = self.step_proposal {
-            if !(h > 0.0 && h.is_finite()) {
-                return Err("initial step must be finite and > 0");
-            }
         }
         Ok(())
     }
@@ -406,6 +432,21 @@ impl<const N: usize> DormandPrince45<N> {
             return Ok(());
         }
         let unchanged = std::mem::take(&mut self.system_unchanged);
+        // The common case, in place: the end is inside the step already
+        // taken, and the call starts where the last one returned.
+        if unchanged {
+            if let Some(step) = &mut self.dense {
+                if step.start <= t_start
+                    && t_start <= step.end()
+                    && t_end <= step.end()
+                    && step.passes_through(t_start, y)
+                {
+                    self.last_end = None;
+                    *y = step.at_returned(t_end);
+                    return Ok(());
+                }
+            }
+        }
         let last_end = self.last_end.take();
         let dense = self.dense.take();
         let mut t = t_start;
@@ -416,13 +457,9 @@ impl<const N: usize> DormandPrince45<N> {
                 if unchanged
                     && step.start <= t_start
                     && t_start <= step.end()
-                    && step.at(t_start) == *y =>
+                    && step.passes_through(t_start, y) =>
             {
-                if t_end <= step.end() {
-                    *y = step.at(t_end);
-                    self.dense = Some(step);
-                    return Ok(());
-                }
+                // (t_end inside the step was handled above.)
                 t = step.end();
                 state = step.end_state;
                 k1 = step.end_derivative;
@@ -490,7 +527,8 @@ impl<const N: usize> DormandPrince45<N> {
                         state = y_new;
                         k1 = k7;
                         if t >= t_end {
-                            *y = step.at(t_end);
+                            let mut step = step;
+                            *y = step.at_returned(t_end);
                             self.dense = Some(step);
                             return Ok(());
                         }
@@ -605,6 +643,27 @@ struct DenseStep<const N: usize> {
     /// `f` at the end (the next step's first stage).
     #[serde(with = "fixed_array")]
     end_derivative: [f64; N],
+    /// The last state [`DenseStep::at_returned`] gave, and its time: a
+    /// cache of `at`, so the next call can check that it starts there
+    /// without evaluating the polynomial again. Not part of the value.
+    #[serde(skip)]
+    returned: Returned<N>,
+}
+
+/// A cached point of a [`DenseStep`]; equal to any other (a cache, not data).
+#[derive(Debug, Clone, Copy)]
+struct Returned<const N: usize>(Option<(f64, [f64; N])>);
+
+impl<const N: usize> Default for Returned<N> {
+    fn default() -> Self {
+        Self(None)
+    }
+}
+
+impl<const N: usize> PartialEq for Returned<N> {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 impl<const N: usize> DenseStep<N> {
@@ -636,6 +695,22 @@ impl<const N: usize> DenseStep<N> {
             quartic: *quartic,
             end_state: *y1,
             end_derivative: *k7,
+            returned: Returned::default(),
+        }
+    }
+
+    /// [`DenseStep::at`], remembered for [`DenseStep::passes_through`].
+    fn at_returned(&mut self, t: f64) -> [f64; N] {
+        let y = self.at(t);
+        self.returned = Returned(Some((t, y)));
+        y
+    }
+
+    /// Whether `self.at(t) == *y`, from the cache when `t` is the time last returned.
+    fn passes_through(&self, t: f64, y: &[f64; N]) -> bool {
+        match &self.returned.0 {
+            Some((time, state)) if *time == t => state == y,
+            _ => self.at(t) == *y,
         }
     }
 
@@ -1255,6 +1330,51 @@ mod tests {
         // Stretching would exceed max_step: two halves instead, no sliver.
         assert_eq!(steps_to(h, 1.005 * h), 2);
         assert!(steps_to(h, 1.0) >= 100);
+    }
+
+    /// Interpolating calls inside one step: they continue from the cached
+    /// point only when the caller starts exactly there, and a serialized
+    /// copy (which has no cache) continues with the same bits.
+    #[test]
+    fn interpolating_calls_continue_only_from_the_point_returned() {
+        let run = |perturb: bool, serialize_at: Option<usize>| {
+            let mut solver = DormandPrince45::new(1e-6, [1e-8; 2], 0.5);
+            let mut y: [f64; 2] = [0.0, 1.0];
+            let mut t = 0.0;
+            let mut states = Vec::new();
+            for k in 0..200 {
+                if k > 0 {
+                    solver.system_unchanged();
+                }
+                if perturb && k == 100 {
+                    y[0] = f64::from_bits(y[0].to_bits() + 1);
+                }
+                if serialize_at == Some(k) {
+                    let bytes = postcard::to_stdvec(&solver).unwrap();
+                    let restored: DormandPrince45<2> = postcard::from_bytes(&bytes).unwrap();
+                    assert_eq!(restored, solver);
+                    solver = restored;
+                }
+                let t_end = (k + 1) as f64 * 1e-3;
+                solver
+                    .advance_interpolating(&Oscillator, t, &mut y, t_end)
+                    .unwrap();
+                t = t_end;
+                states.push(y.map(f64::to_bits));
+            }
+            (states, solver.statistics().rhs_evaluations)
+        };
+        let (plain, evaluations) = run(false, None);
+        // Far fewer evaluations than points: most calls stay inside a step.
+        assert!(evaluations < 200, "{evaluations}");
+        let (restored, restored_evaluations) = run(false, Some(57));
+        assert_eq!(restored, plain);
+        assert_eq!(restored_evaluations, evaluations);
+        // A state off by one ulp is not on the step: a fresh start there.
+        let (perturbed, perturbed_evaluations) = run(true, None);
+        assert_eq!(perturbed[..100], plain[..100]);
+        assert_ne!(perturbed[100], plain[100]);
+        assert!(perturbed_evaluations > evaluations);
     }
 
     #[test]
