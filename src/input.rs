@@ -163,6 +163,12 @@ impl BaseTrajectory {
         if self == other {
             return true;
         }
+        // Both at rest (constant inputs, the built-in sweep alone): what the
+        // comparison below finds, without evaluating the polynomials.
+        let at_rest = |t: &BaseTrajectory| t.linear == [0.0; 3] && t.quadratic == [0.0; 3];
+        if at_rest(self) && at_rest(other) {
+            return self.pose == other.pose;
+        }
         let (pose, velocity, acceleration) = other.at(self.start_time);
         let (own_pose, own_velocity, own_acceleration) = self.at(self.start_time);
         pose == own_pose

@@ -1386,6 +1386,14 @@ fn check_value(variable: &Variable, value: f64) -> Result<(), String> {
 }
 
 fn check_inputs(inputs: &BaseInputs) -> Result<(), String> {
+    if inputs
+        .pose
+        .iter()
+        .chain(&inputs.velocity)
+        .all(|v| v.is_finite())
+    {
+        return Ok(());
+    }
     for (value, name) in inputs.pose.iter().chain(&inputs.velocity).zip([
         "base.x",
         "base.y",
