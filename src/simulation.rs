@@ -9,6 +9,7 @@ use crate::model::{
 };
 use crate::solver::{DormandPrince45, Integrator, OdeSystem, Rk4, SolverError, Statistics};
 use serde::{Deserialize, Serialize};
+use std::cell::Cell;
 use std::fmt;
 
 /// Size of the integrated state: platform pose and velocity, dissipated
@@ -179,6 +180,30 @@ pub struct Simulation {
     /// integrator is the importer's. `None` in Co-Simulation.
     #[serde(default)]
     pub continuous_inputs: Option<BaseInputs>,
+    /// What the right-hand side computed at the end of the last landing
+    /// step (its FSAL stage), for [`Simulation::evaluate`] at that time and
+    /// state. Cleared when the inputs or the physics change.
+    #[serde(skip)]
+    step_end: StepEndCache,
+}
+
+/// The base motion and the response at one time and state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StepEnd {
+    time: f64,
+    state: [f64; STATE_SIZE],
+    base: BaseMotion,
+    response: Response,
+}
+
+/// A [`StepEnd`] kept for the outputs; equal to any other (a cache, not data).
+#[derive(Debug, Clone, Copy, Default)]
+struct StepEndCache(Option<StepEnd>);
+
+impl PartialEq for StepEndCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// The right-hand side during one step.
@@ -187,6 +212,30 @@ struct StepDynamics<'a> {
     trajectory: &'a BaseTrajectory,
     sweep: &'a Sweep,
     start_time: f64,
+    /// Where to keep the evaluation at the end of each trial step (landing only).
+    step_end: Option<Cell<Option<StepEnd>>>,
+}
+
+impl StepDynamics<'_> {
+    #[inline(always)]
+    fn response_at(
+        &self,
+        t: f64,
+        y: &[f64; STATE_SIZE],
+        dydt: &mut [f64; STATE_SIZE],
+    ) -> Result<(BaseMotion, Response), RangeError> {
+        let base = base_motion_at(self.trajectory, self.sweep, self.start_time, t);
+        let response = self.isolator.respond(&platform_of(y), &base)?;
+        dydt[0] = y[3];
+        dydt[1] = y[4];
+        dydt[2] = y[5];
+        dydt[3] = response.platform_acceleration[0];
+        dydt[4] = response.platform_acceleration[1];
+        dydt[5] = response.platform_acceleration[2];
+        dydt[state_index::DISSIPATED] = response.dissipation_power;
+        dydt[state_index::BASE_WORK] = response.base_power;
+        Ok((base, response))
+    }
 }
 
 #[inline]
@@ -225,16 +274,25 @@ impl OdeSystem<STATE_SIZE> for StepDynamics<'_> {
         y: &[f64; STATE_SIZE],
         dydt: &mut [f64; STATE_SIZE],
     ) -> Result<(), RangeError> {
-        let base = base_motion_at(self.trajectory, self.sweep, self.start_time, t);
-        let response = self.isolator.respond(&platform_of(y), &base)?;
-        dydt[0] = y[3];
-        dydt[1] = y[4];
-        dydt[2] = y[5];
-        dydt[3] = response.platform_acceleration[0];
-        dydt[4] = response.platform_acceleration[1];
-        dydt[5] = response.platform_acceleration[2];
-        dydt[state_index::DISSIPATED] = response.dissipation_power;
-        dydt[state_index::BASE_WORK] = response.base_power;
+        self.response_at(t, y, dydt).map(|_| ())
+    }
+
+    #[inline]
+    fn step_end_derivatives(
+        &self,
+        t: f64,
+        y: &[f64; STATE_SIZE],
+        dydt: &mut [f64; STATE_SIZE],
+    ) -> Result<(), RangeError> {
+        let (base, response) = self.response_at(t, y, dydt)?;
+        if let Some(step_end) = &self.step_end {
+            step_end.set(Some(StepEnd {
+                time: t,
+                state: *y,
+                base,
+                response,
+            }));
+        }
         Ok(())
     }
 }
@@ -262,6 +320,7 @@ impl Simulation {
             solver,
             system_unchanged: false,
             continuous_inputs: None,
+            step_end: StepEndCache::default(),
         };
         simulation.set_inputs(inputs, derivatives);
         let base = simulation.base_motion(start_time);
@@ -331,6 +390,7 @@ impl Simulation {
     }
 
     fn record_and_reconstruct(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
+        self.step_end = StepEndCache::default();
         self.history.record(BaseSample {
             time: self.time,
             pose: inputs.pose,
@@ -349,6 +409,7 @@ impl Simulation {
     /// Model Exchange: the base follows these inputs (pose and velocity as
     /// given, plus the sweep) from now on.
     pub fn set_continuous_inputs(&mut self, inputs: BaseInputs) {
+        self.step_end = StepEndCache::default();
         self.continuous_inputs = Some(inputs);
     }
 
@@ -356,6 +417,7 @@ impl Simulation {
     pub fn set_isolator(&mut self, isolator: Isolator) {
         self.isolator = isolator;
         self.system_unchanged = false;
+        self.step_end = StepEndCache::default();
     }
 
     /// Base motion (inputs as reconstructed, plus the sweep) at time `t` of the current step.
@@ -392,19 +454,23 @@ impl Simulation {
 
     /// Advances to `t_end` along the current base trajectory.
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        let unchanged = std::mem::replace(&mut self.system_unchanged, true);
+        let interpolating = unchanged && self.base_settings.interpolate;
+        let landing = matches!(self.solver, Solver::DormandPrince45(_)) && !interpolating;
         let system = StepDynamics {
             isolator: &self.isolator,
             trajectory: &self.trajectory,
             sweep: &self.base_settings.sweep,
             start_time: self.start_time,
+            // Landing, the last step's end is the new time: keep its evaluation.
+            step_end: landing.then(|| Cell::new(None)),
         };
-        let unchanged = std::mem::replace(&mut self.system_unchanged, true);
         let result = match &mut self.solver {
             Solver::DormandPrince45(solver) => {
                 if unchanged {
                     solver.system_unchanged();
                 }
-                if unchanged && self.base_settings.interpolate {
+                if interpolating {
                     solver.advance_interpolating(&system, self.time, &mut self.state, t_end)
                 } else {
                     solver.advance(&system, self.time, &mut self.state, t_end)
@@ -414,6 +480,10 @@ impl Simulation {
                 solver.advance(&system, self.time, &mut self.state, t_end)
             }
         };
+        match system.step_end {
+            Some(step_end) if result.is_ok() => self.step_end = StepEndCache(step_end.into_inner()),
+            _ => self.step_end.0 = None,
+        }
         match result {
             Ok(()) => {
                 self.time = t_end;
@@ -461,13 +531,27 @@ impl Simulation {
 
     /// Forces, accelerations and energies at the current time.
     pub fn evaluate(&self) -> Result<Evaluation, RangeError> {
-        let base = self.base_motion(self.time);
         let platform = self.platform();
-        let response = self.isolator.respond(&platform, &base)?;
+        let fresh;
+        let (base, response) = match &self.step_end.0 {
+            // What the last landing step computed here: the same bits.
+            Some(end)
+                if end.time == self.time
+                    && end.state == self.state
+                    && self.continuous_inputs.is_none() =>
+            {
+                (end.base, &end.response)
+            }
+            _ => {
+                let base = self.base_motion(self.time);
+                fresh = self.isolator.respond(&platform, &base)?;
+                (base, &fresh)
+            }
+        };
         Ok(Evaluation {
             base,
             platform,
-            response,
+            response: *response,
             kinetic_energy: self.isolator.kinetic_energy(&platform),
             potential_energy: response.elastic.energy
                 + self.isolator.gravitational_energy(&platform),
@@ -712,6 +796,54 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn outputs_after_a_landing_step_reuse_its_last_evaluation_with_the_same_bits() {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        let (mut simulation, _) = Simulation::start(
+            isolator,
+            settings([0.35e-3, 0.225e-3, 0.01]),
+            adaptive(1e-8, 1e-10),
+            0.0,
+            BaseInputs::default(),
+            &NO_DERIVATIVES,
+            StartCondition::Equilibrium,
+        )
+        .unwrap();
+        let mut reused = 0;
+        for k in 0..300 {
+            let t = k as f64 * 1e-3;
+            // Inputs that move the base every third point.
+            let pose = [0.0, 1e-5 * (30.0 * (t - t % 3e-3)).sin(), 0.0];
+            simulation.set_inputs(
+                BaseInputs {
+                    pose,
+                    velocity: [0.0; 3],
+                },
+                &NO_DERIVATIVES,
+            );
+            simulation.advance(t + 1e-3).unwrap();
+            let mut fresh = simulation.clone();
+            fresh.step_end = StepEndCache::default();
+            assert_eq!(simulation.evaluate(), fresh.evaluate(), "step {k}");
+            reused += usize::from(simulation.step_end.0.is_some());
+            // New inputs at the same time: the kept evaluation is not theirs.
+            if k % 50 == 0 {
+                simulation.set_inputs(
+                    BaseInputs {
+                        pose: [1e-6, 0.0, 0.0],
+                        velocity: [0.0; 3],
+                    },
+                    &NO_DERIVATIVES,
+                );
+                assert!(simulation.step_end.0.is_none());
+                let mut fresh = simulation.clone();
+                fresh.step_end = StepEndCache::default();
+                assert_eq!(simulation.evaluate(), fresh.evaluate());
+            }
+        }
+        assert_eq!(reused, 300);
     }
 
     #[test]

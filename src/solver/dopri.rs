@@ -611,7 +611,7 @@ fn trial_step<const N: usize, S: OdeSystem<N>>(
         y_new[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]);
     }
     *rhs_evaluations += 1;
-    system.derivatives(t_new, y_new, k7)?;
+    system.step_end_derivatives(t_new, y_new, k7)?;
 
     for i in 0..N {
         error[i] =

@@ -26,6 +26,18 @@ pub trait OdeSystem<const N: usize> {
     type Error;
     /// Writes `f(t, y)` into `dydt`.
     fn derivatives(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) -> Result<(), Self::Error>;
+    /// The same, for the end of a trial step (the stage an adaptive
+    /// method reuses as the next step's first): a system may keep what it
+    /// computed there. The same bits as [`OdeSystem::derivatives`].
+    #[inline]
+    fn step_end_derivatives(
+        &self,
+        t: f64,
+        y: &[f64; N],
+        dydt: &mut [f64; N],
+    ) -> Result<(), Self::Error> {
+        self.derivatives(t, y, dydt)
+    }
 }
 
 /// What went wrong while advancing.
