@@ -465,21 +465,27 @@ impl Instance {
         self.core.values[var.index()]
     }
 
+    #[inline]
     fn lookup(&mut self, vr: u32, access: Access) -> Result<&'static Variable, Status> {
+        match by_vr(vr) {
+            Some(variable) if access.accepts(variable.value_type) => Ok(variable),
+            _ => Err(self.lookup_failed(vr, access)),
+        }
+    }
+
+    #[cold]
+    fn lookup_failed(&mut self, vr: u32, access: Access) -> Status {
         let Some(variable) = by_vr(vr) else {
-            return Err(self.fail(&format!(
+            return self.fail(&format!(
                 "unknown value reference {vr} (valid: 0 to {})",
                 VARIABLE_COUNT - 1
-            )));
+            ));
         };
-        if !access.accepts(variable.value_type) {
-            return Err(self.fail(&format!(
-                "variable {} (value reference {vr}) is of type {}, not accessible as {access:?}",
-                variable.name,
-                type_name(variable.value_type)
-            )));
-        }
-        Ok(variable)
+        self.fail(&format!(
+            "variable {} (value reference {vr}) is of type {}, not accessible as {access:?}",
+            variable.name,
+            type_name(variable.value_type)
+        ))
     }
 
     /// Reads values. `read` receives the variable and its stored value.
@@ -497,30 +503,21 @@ impl Instance {
                 out.len()
             ));
         }
+        // One pass: check every reference, and find what the reads need.
+        let mut needs = Needs::Stored;
         for &vr in vrs {
             if let Err(status) = self.lookup(vr, access) {
                 return status;
             }
+            needs = needs.max(NEEDS[vr as usize]);
         }
-        let computed = |vr: &u32| {
-            by_vr(*vr).is_some_and(|v| {
-                matches!(
-                    v.causality,
-                    Causality::Output | Causality::Local | Causality::Independent
-                )
-            })
+        let ready = match needs {
+            Needs::Evaluation => self.ensure_outputs(),
+            Needs::State => self.ensure_state_outputs(),
+            Needs::Stored => Ok(()),
         };
-        if vrs
-            .iter()
-            .any(|vr| computed(vr) && !from_state_alone(VARIABLES[*vr as usize].id))
-        {
-            if let Err(status) = self.ensure_outputs() {
-                return status;
-            }
-        } else if vrs.iter().any(computed) {
-            if let Err(status) = self.ensure_state_outputs() {
-                return status;
-            }
+        if let Err(status) = ready {
+            return status;
         }
         for (slot, &vr) in out.iter_mut().zip(vrs) {
             *slot = convert(self.core.values[vr as usize]);
@@ -1269,9 +1266,41 @@ fn unknown_row(
     row
 }
 
+/// What reading a variable needs, cheapest first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Needs {
+    /// Its stored value (parameters, inputs).
+    Stored,
+    /// The outputs computed from the state alone ([`from_state_alone`]).
+    State,
+    /// Every output: an evaluation of the forces.
+    Evaluation,
+}
+
+/// [`Needs`] by value reference.
+static NEEDS: [Needs; VARIABLE_COUNT] = {
+    let mut needs = [Needs::Stored; VARIABLE_COUNT];
+    let mut i = 0;
+    while i < VARIABLE_COUNT {
+        let variable = &VARIABLES[i];
+        if matches!(
+            variable.causality,
+            Causality::Output | Causality::Local | Causality::Independent
+        ) {
+            needs[i] = if from_state_alone(variable.id) {
+                Needs::State
+            } else {
+                Needs::Evaluation
+            };
+        }
+        i += 1;
+    }
+    needs
+};
+
 /// Outputs that are read off the state without evaluating the forces: a
 /// master that records only these pays no right-hand-side evaluation.
-fn from_state_alone(var: Var) -> bool {
+const fn from_state_alone(var: Var) -> bool {
     matches!(
         var,
         Var::Time
