@@ -78,6 +78,17 @@ impl InputHistory {
     pub fn is_empty(&self) -> bool {
         self.count == 0
     }
+
+    /// Whether the newest `n` samples (all there are, if fewer) have exactly
+    /// this pose, bit for bit.
+    pub fn newest_hold(&self, n: usize, pose: &[f64; 3]) -> bool {
+        self.samples[..n.min(self.count)].iter().all(|s| {
+            s.pose
+                .iter()
+                .zip(pose)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        })
+    }
 }
 
 /// The base motion over one communication step, as polynomials in `t - t0`.

@@ -351,6 +351,13 @@ impl Simulation {
     /// the base does the work of that jump: the change of elastic energy is
     /// added to the base work, so the energy balance stays closed.
     pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
+        if !self.still_at_rest(&inputs, derivatives) {
+            self.take_new_inputs(inputs, derivatives);
+        }
+    }
+
+    /// [`Simulation::set_inputs`] in general.
+    fn take_new_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
         let had_history = !self.history.is_empty();
         if self.continuous_inputs.is_some() {
             // Model Exchange: the trajectory does not move the base.
@@ -389,8 +396,48 @@ impl Simulation {
         }
     }
 
+    /// The common case of [`Simulation::set_inputs`] without its arithmetic:
+    /// the base at rest (constant inputs, the built-in sweep alone) and the
+    /// same inputs again, so the new trajectory is the base at rest at the
+    /// same pose from now on, the same motion, and the pose does not jump.
+    /// Records the inputs and returns true then, bit for bit what the
+    /// general path gives; returns false otherwise (nothing changed but a
+    /// record the general path repeats, which replaces a sample at the same
+    /// time by the same).
+    fn still_at_rest(&mut self, inputs: &BaseInputs, derivatives: &InputDerivatives) -> bool {
+        let same = |a: &[f64; 3], b: &[f64; 3]| (0..3).all(|i| a[i].to_bits() == b[i].to_bits());
+        let zero = |a: &[f64; 3]| same(a, &[0.0; 3]);
+        let trajectory = &self.trajectory;
+        let from_inputs = self.base_settings.velocity_source == VelocitySource::FromInputs;
+        if self.continuous_inputs.is_some()
+            || self.history.is_empty()
+            || !zero(&trajectory.linear)
+            || !zero(&trajectory.quadratic)
+            || !same(&trajectory.pose, &inputs.pose)
+            || (from_inputs && !zero(&inputs.velocity))
+            || !derivatives
+                .iter()
+                .all(|order| order.iter().all(Option::is_none))
+        {
+            return false;
+        }
+        self.history.record(BaseSample {
+            time: self.time,
+            pose: inputs.pose,
+        });
+        // Displacement-derived velocity: the extrapolation through points
+        // of one pose is the pose (+0 slope and curvature).
+        let used = self.base_settings.extrapolation_order + 1;
+        if !from_inputs && !self.history.newest_hold(used, &inputs.pose) {
+            return false;
+        }
+        self.trajectory = BaseTrajectory::at_rest(self.time, inputs.pose);
+        self.step_end.0 = None;
+        true
+    }
+
     fn record_and_reconstruct(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
-        self.step_end = StepEndCache::default();
+        self.step_end.0 = None;
         self.history.record(BaseSample {
             time: self.time,
             pose: inputs.pose,
@@ -794,6 +841,64 @@ mod tests {
                     evaluations_fresh - evaluations_reused >= 498,
                     "{evaluations_fresh} vs {evaluations_reused}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn inputs_on_a_base_at_rest_give_the_bits_of_the_general_path() {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        for source in [VelocitySource::FromDisplacement, VelocitySource::FromInputs] {
+            for order in 0..=2 {
+                let base = BaseSettings {
+                    velocity_source: source,
+                    extrapolation_order: order,
+                    ..settings([0.35e-3, 0.225e-3, 0.01])
+                };
+                let (mut simulation, _) = Simulation::start(
+                    isolator,
+                    base,
+                    adaptive(1e-8, 1e-10),
+                    0.0,
+                    BaseInputs::default(),
+                    &NO_DERIVATIVES,
+                    StartCondition::Equilibrium,
+                )
+                .unwrap();
+                let mut fast = 0;
+                for k in 0..60 {
+                    let t = k as f64 * 1e-3;
+                    // Rest, a held new pose, a velocity, -0.0, a derivative, twice at one time.
+                    let mut inputs = BaseInputs::default();
+                    if (10..30).contains(&k) {
+                        inputs.pose[1] = 1e-5;
+                    }
+                    if (35..40).contains(&k) {
+                        inputs.velocity[0] = 1e-3;
+                    }
+                    if (40..45).contains(&k) {
+                        inputs.pose[2] = -0.0;
+                    }
+                    let mut derivatives = NO_DERIVATIVES;
+                    if k == 50 {
+                        derivatives[0][1] = Some(0.0);
+                    }
+                    for _ in 0..if k == 20 { 2 } else { 1 } {
+                        let mut general = simulation.clone();
+                        general.take_new_inputs(inputs, &derivatives);
+                        fast +=
+                            usize::from(simulation.clone().still_at_rest(&inputs, &derivatives));
+                        simulation.set_inputs(inputs, &derivatives);
+                        assert_eq!(
+                            postcard::to_stdvec(&simulation).unwrap(),
+                            postcard::to_stdvec(&general).unwrap(),
+                            "{source:?}, order {order}, point {k}"
+                        );
+                        assert_eq!(simulation.system_unchanged, general.system_unchanged);
+                    }
+                    simulation.advance(t + 1e-3).unwrap();
+                }
+                assert!(fast > 20, "{source:?}, order {order}: {fast}");
             }
         }
     }
