@@ -78,6 +78,17 @@ impl InputHistory {
     pub fn is_empty(&self) -> bool {
         self.count == 0
     }
+
+    /// Whether the newest `n` samples (all there are, if fewer) have exactly
+    /// this pose, bit for bit.
+    pub fn newest_hold(&self, n: usize, pose: &[f64; 3]) -> bool {
+        self.samples[..n.min(self.count)].iter().all(|s| {
+            s.pose
+                .iter()
+                .zip(pose)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        })
+    }
 }
 
 /// The base motion over one communication step, as polynomials in `t - t0`.
@@ -162,6 +173,12 @@ impl BaseTrajectory {
     pub fn same_motion_as(&self, other: &BaseTrajectory) -> bool {
         if self == other {
             return true;
+        }
+        // Both at rest (constant inputs, the built-in sweep alone): what the
+        // comparison below finds, without evaluating the polynomials.
+        let at_rest = |t: &BaseTrajectory| t.linear == [0.0; 3] && t.quadratic == [0.0; 3];
+        if at_rest(self) && at_rest(other) {
+            return self.pose == other.pose;
         }
         let (pose, velocity, acceleration) = other.at(self.start_time);
         let (own_pose, own_velocity, own_acceleration) = self.at(self.start_time);

@@ -9,6 +9,7 @@ use crate::model::{
 };
 use crate::solver::{DormandPrince45, Integrator, OdeSystem, Rk4, SolverError, Statistics};
 use serde::{Deserialize, Serialize};
+use std::cell::Cell;
 use std::fmt;
 
 /// Size of the integrated state: platform pose and velocity, dissipated
@@ -179,6 +180,30 @@ pub struct Simulation {
     /// integrator is the importer's. `None` in Co-Simulation.
     #[serde(default)]
     pub continuous_inputs: Option<BaseInputs>,
+    /// What the right-hand side computed at the end of the last landing
+    /// step (its FSAL stage), for [`Simulation::evaluate`] at that time and
+    /// state. Cleared when the inputs or the physics change.
+    #[serde(skip)]
+    step_end: StepEndCache,
+}
+
+/// The base motion and the response at one time and state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StepEnd {
+    time: f64,
+    state: [f64; STATE_SIZE],
+    base: BaseMotion,
+    response: Response,
+}
+
+/// A [`StepEnd`] kept for the outputs; equal to any other (a cache, not data).
+#[derive(Debug, Clone, Copy, Default)]
+struct StepEndCache(Option<StepEnd>);
+
+impl PartialEq for StepEndCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// The right-hand side during one step.
@@ -187,6 +212,30 @@ struct StepDynamics<'a> {
     trajectory: &'a BaseTrajectory,
     sweep: &'a Sweep,
     start_time: f64,
+    /// Where to keep the evaluation at the end of each trial step (landing only).
+    step_end: Option<Cell<Option<StepEnd>>>,
+}
+
+impl StepDynamics<'_> {
+    #[inline(always)]
+    fn response_at(
+        &self,
+        t: f64,
+        y: &[f64; STATE_SIZE],
+        dydt: &mut [f64; STATE_SIZE],
+    ) -> Result<(BaseMotion, Response), RangeError> {
+        let base = base_motion_at(self.trajectory, self.sweep, self.start_time, t);
+        let response = self.isolator.respond(&platform_of(y), &base)?;
+        dydt[0] = y[3];
+        dydt[1] = y[4];
+        dydt[2] = y[5];
+        dydt[3] = response.platform_acceleration[0];
+        dydt[4] = response.platform_acceleration[1];
+        dydt[5] = response.platform_acceleration[2];
+        dydt[state_index::DISSIPATED] = response.dissipation_power;
+        dydt[state_index::BASE_WORK] = response.base_power;
+        Ok((base, response))
+    }
 }
 
 #[inline]
@@ -230,16 +279,25 @@ impl OdeSystem<STATE_SIZE> for StepDynamics<'_> {
         y: &[f64; STATE_SIZE],
         dydt: &mut [f64; STATE_SIZE],
     ) -> Result<(), RangeError> {
-        let base = base_motion_at(self.trajectory, self.sweep, self.start_time, t);
-        let response = self.isolator.respond(&platform_of(y), &base)?;
-        dydt[0] = y[3];
-        dydt[1] = y[4];
-        dydt[2] = y[5];
-        dydt[3] = response.platform_acceleration[0];
-        dydt[4] = response.platform_acceleration[1];
-        dydt[5] = response.platform_acceleration[2];
-        dydt[state_index::DISSIPATED] = response.dissipation_power;
-        dydt[state_index::BASE_WORK] = response.base_power;
+        self.response_at(t, y, dydt).map(|_| ())
+    }
+
+    #[inline]
+    fn step_end_derivatives(
+        &self,
+        t: f64,
+        y: &[f64; STATE_SIZE],
+        dydt: &mut [f64; STATE_SIZE],
+    ) -> Result<(), RangeError> {
+        let (base, response) = self.response_at(t, y, dydt)?;
+        if let Some(step_end) = &self.step_end {
+            step_end.set(Some(StepEnd {
+                time: t,
+                state: *y,
+                base,
+                response,
+            }));
+        }
         Ok(())
     }
 }
@@ -267,6 +325,7 @@ impl Simulation {
             solver,
             system_unchanged: false,
             continuous_inputs: None,
+            step_end: StepEndCache::default(),
         };
         simulation.set_inputs(inputs, derivatives);
         let base = simulation.base_motion(start_time);
@@ -297,24 +356,75 @@ impl Simulation {
     /// the base does the work of that jump: the change of elastic energy is
     /// added to the base work, so the energy balance stays closed.
     pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
+        if !self.still_at_rest(&inputs, derivatives) {
+            self.take_new_inputs(inputs, derivatives);
+        }
+    }
+
+    /// [`Simulation::set_inputs`] in general.
+    fn take_new_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
         let had_history = !self.history.is_empty();
+        if self.continuous_inputs.is_some() {
+            // Model Exchange: the trajectory does not move the base.
+            self.record_and_reconstruct(inputs, derivatives);
+            return;
+        }
+        if !self.isolator.parameters.rod_masses().are_zero() {
+            self.take_new_inputs_with_rods(inputs, derivatives, had_history);
+            return;
+        }
+        // The base pose now is the trajectory's plus the sweep's, and the
+        // sweep is the same before and after: where the trajectories agree
+        // at this instant the poses do (the sweep's sin_cos is not needed),
+        // and where they differ the sums are compared as before.
+        let trajectory_before = self.trajectory.at(self.time).0;
+        self.record_and_reconstruct(inputs, derivatives);
+        let trajectory_after = self.trajectory.at(self.time).0;
+        if !had_history || trajectory_after == trajectory_before {
+            return;
+        }
+        let sweep = &self.base_settings.sweep;
+        let (mut pose_before, mut pose_after) = (trajectory_before, trajectory_after);
+        if sweep.is_active() {
+            let displacement = sweep.at(self.time - self.start_time).displacement;
+            for axis in 0..3 {
+                pose_before[axis] += displacement[axis];
+                pose_after[axis] += displacement[axis];
+            }
+        }
+        if pose_after != pose_before {
+            let platform = self.platform().pose;
+            let energy = |base_pose: &[f64; 3]| {
+                let q = self.isolator.relative_pose(&platform, base_pose);
+                self.isolator.elastic(q).map(|e| e.energy)
+            };
+            // A pose out of range is left to the next step, which reports it.
+            if let (Ok(before), Ok(after)) = (energy(&pose_before), energy(&pose_after)) {
+                self.state[state_index::BASE_WORK] += after - before;
+            }
+        }
+    }
+
+    /// [`Simulation::take_new_inputs`] with massive rods (`MODEL.md` §9): they
+    /// move with the base, so a jump of its velocity as well as of its pose
+    /// changes their energy (kinetic and gravitational, and the legs'
+    /// elastic energy), which the base supplies.
+    fn take_new_inputs_with_rods(
+        &mut self,
+        inputs: BaseInputs,
+        derivatives: &InputDerivatives,
+        had_history: bool,
+    ) {
         let before = self.base_motion(self.time);
         self.record_and_reconstruct(inputs, derivatives);
         let after = self.base_motion(self.time);
-        // Massive rods move with the base: a jump of its velocity changes
-        // their kinetic energy, which the base supplies as well.
-        let rods = !self.isolator.parameters.rod_masses().are_zero();
-        if had_history && (after.pose != before.pose || rods && after.velocity != before.velocity) {
+        if had_history && (after.pose != before.pose || after.velocity != before.velocity) {
             let platform = self.platform();
             let energy = |base: &BaseMotion| -> Result<f64, RangeError> {
-                if rods {
-                    let response = self.isolator.respond(&platform, base)?;
-                    return Ok(response.elastic.energy
-                        + response.rod_kinetic_energy
-                        + response.rod_gravitational_energy);
-                }
-                let q = self.isolator.relative_pose(&platform.pose, &base.pose);
-                self.isolator.elastic(q).map(|e| e.energy)
+                let response = self.isolator.respond(&platform, base)?;
+                Ok(response.elastic.energy
+                    + response.rod_kinetic_energy
+                    + response.rod_gravitational_energy)
             };
             // A pose out of range is left to the next step, which reports it.
             if let (Ok(before), Ok(after)) = (energy(&before), energy(&after)) {
@@ -323,7 +433,48 @@ impl Simulation {
         }
     }
 
+    /// The common case of [`Simulation::set_inputs`] without its arithmetic:
+    /// the base at rest (constant inputs, the built-in sweep alone) and the
+    /// same inputs again, so the new trajectory is the base at rest at the
+    /// same pose from now on, the same motion, and the pose does not jump.
+    /// Records the inputs and returns true then, bit for bit what the
+    /// general path gives; returns false otherwise (nothing changed but a
+    /// record the general path repeats, which replaces a sample at the same
+    /// time by the same).
+    fn still_at_rest(&mut self, inputs: &BaseInputs, derivatives: &InputDerivatives) -> bool {
+        let same = |a: &[f64; 3], b: &[f64; 3]| (0..3).all(|i| a[i].to_bits() == b[i].to_bits());
+        let zero = |a: &[f64; 3]| same(a, &[0.0; 3]);
+        let trajectory = &self.trajectory;
+        let from_inputs = self.base_settings.velocity_source == VelocitySource::FromInputs;
+        if self.continuous_inputs.is_some()
+            || self.history.is_empty()
+            || !zero(&trajectory.linear)
+            || !zero(&trajectory.quadratic)
+            || !same(&trajectory.pose, &inputs.pose)
+            || (from_inputs && !zero(&inputs.velocity))
+            || !derivatives
+                .iter()
+                .all(|order| order.iter().all(Option::is_none))
+        {
+            return false;
+        }
+        self.history.record(BaseSample {
+            time: self.time,
+            pose: inputs.pose,
+        });
+        // Displacement-derived velocity: the extrapolation through points
+        // of one pose is the pose (+0 slope and curvature).
+        let used = self.base_settings.extrapolation_order + 1;
+        if !from_inputs && !self.history.newest_hold(used, &inputs.pose) {
+            return false;
+        }
+        self.trajectory = BaseTrajectory::at_rest(self.time, inputs.pose);
+        self.step_end.0 = None;
+        true
+    }
+
     fn record_and_reconstruct(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
+        self.step_end.0 = None;
         self.history.record(BaseSample {
             time: self.time,
             pose: inputs.pose,
@@ -342,6 +493,7 @@ impl Simulation {
     /// Model Exchange: the base follows these inputs (pose and velocity as
     /// given, plus the sweep) from now on.
     pub fn set_continuous_inputs(&mut self, inputs: BaseInputs) {
+        self.step_end = StepEndCache::default();
         self.continuous_inputs = Some(inputs);
     }
 
@@ -349,6 +501,7 @@ impl Simulation {
     pub fn set_isolator(&mut self, isolator: Isolator) {
         self.isolator = isolator;
         self.system_unchanged = false;
+        self.step_end = StepEndCache::default();
     }
 
     /// Base motion (inputs as reconstructed, plus the sweep) at time `t` of the current step.
@@ -389,19 +542,23 @@ impl Simulation {
 
     /// Advances to `t_end` along the current base trajectory.
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        let unchanged = std::mem::replace(&mut self.system_unchanged, true);
+        let interpolating = unchanged && self.base_settings.interpolate;
+        let landing = matches!(self.solver, Solver::DormandPrince45(_)) && !interpolating;
         let system = StepDynamics {
             isolator: &self.isolator,
             trajectory: &self.trajectory,
             sweep: &self.base_settings.sweep,
             start_time: self.start_time,
+            // Landing, the last step's end is the new time: keep its evaluation.
+            step_end: landing.then(|| Cell::new(None)),
         };
-        let unchanged = std::mem::replace(&mut self.system_unchanged, true);
         let result = match &mut self.solver {
             Solver::DormandPrince45(solver) => {
                 if unchanged {
                     solver.system_unchanged();
                 }
-                if unchanged && self.base_settings.interpolate {
+                if interpolating {
                     solver.advance_interpolating(&system, self.time, &mut self.state, t_end)
                 } else {
                     solver.advance(&system, self.time, &mut self.state, t_end)
@@ -411,6 +568,10 @@ impl Simulation {
                 solver.advance(&system, self.time, &mut self.state, t_end)
             }
         };
+        match system.step_end {
+            Some(step_end) if result.is_ok() => self.step_end = StepEndCache(step_end.into_inner()),
+            _ => self.step_end.0 = None,
+        }
         match result {
             Ok(()) => {
                 self.time = t_end;
@@ -458,13 +619,27 @@ impl Simulation {
 
     /// Forces, accelerations and energies at the current time.
     pub fn evaluate(&self) -> Result<Evaluation, RangeError> {
-        let base = self.base_motion(self.time);
         let platform = self.platform();
-        let response = self.isolator.respond(&platform, &base)?;
+        let fresh;
+        let (base, response) = match &self.step_end.0 {
+            // What the last landing step computed here: the same bits.
+            Some(end)
+                if end.time == self.time
+                    && end.state == self.state
+                    && self.continuous_inputs.is_none() =>
+            {
+                (end.base, &end.response)
+            }
+            _ => {
+                let base = self.base_motion(self.time);
+                fresh = self.isolator.respond(&platform, &base)?;
+                (base, &fresh)
+            }
+        };
         Ok(Evaluation {
             base,
             platform,
-            response,
+            response: *response,
             kinetic_energy: self.isolator.kinetic_energy(&platform) + response.rod_kinetic_energy,
             potential_energy: response.elastic.energy
                 + self.isolator.gravitational_energy(&platform)
@@ -815,6 +990,112 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn inputs_on_a_base_at_rest_give_the_bits_of_the_general_path() {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        for source in [VelocitySource::FromDisplacement, VelocitySource::FromInputs] {
+            for order in 0..=2 {
+                let base = BaseSettings {
+                    velocity_source: source,
+                    extrapolation_order: order,
+                    ..settings([0.35e-3, 0.225e-3, 0.01])
+                };
+                let (mut simulation, _) = Simulation::start(
+                    isolator,
+                    base,
+                    adaptive(1e-8, 1e-10),
+                    0.0,
+                    BaseInputs::default(),
+                    &NO_DERIVATIVES,
+                    StartCondition::Equilibrium,
+                )
+                .unwrap();
+                let mut fast = 0;
+                for k in 0..60 {
+                    let t = k as f64 * 1e-3;
+                    // Rest, a held new pose, a velocity, -0.0, a derivative, twice at one time.
+                    let mut inputs = BaseInputs::default();
+                    if (10..30).contains(&k) {
+                        inputs.pose[1] = 1e-5;
+                    }
+                    if (35..40).contains(&k) {
+                        inputs.velocity[0] = 1e-3;
+                    }
+                    if (40..45).contains(&k) {
+                        inputs.pose[2] = -0.0;
+                    }
+                    let mut derivatives = NO_DERIVATIVES;
+                    if k == 50 {
+                        derivatives[0][1] = Some(0.0);
+                    }
+                    for _ in 0..if k == 20 { 2 } else { 1 } {
+                        let mut general = simulation.clone();
+                        general.take_new_inputs(inputs, &derivatives);
+                        fast +=
+                            usize::from(simulation.clone().still_at_rest(&inputs, &derivatives));
+                        simulation.set_inputs(inputs, &derivatives);
+                        assert_eq!(
+                            postcard::to_stdvec(&simulation).unwrap(),
+                            postcard::to_stdvec(&general).unwrap(),
+                            "{source:?}, order {order}, point {k}"
+                        );
+                        assert_eq!(simulation.system_unchanged, general.system_unchanged);
+                    }
+                    simulation.advance(t + 1e-3).unwrap();
+                }
+                assert!(fast > 20, "{source:?}, order {order}: {fast}");
+            }
+        }
+    }
+
+    #[test]
+    fn outputs_after_a_landing_step_reuse_its_last_evaluation_with_the_same_bits() {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        let (mut simulation, _) = Simulation::start(
+            isolator,
+            settings([0.35e-3, 0.225e-3, 0.01]),
+            adaptive(1e-8, 1e-10),
+            0.0,
+            BaseInputs::default(),
+            &NO_DERIVATIVES,
+            StartCondition::Equilibrium,
+        )
+        .unwrap();
+        let mut reused = 0;
+        for k in 0..300 {
+            let t = k as f64 * 1e-3;
+            // Inputs that move the base every third point.
+            let pose = [0.0, 1e-5 * (30.0 * (t - t % 3e-3)).sin(), 0.0];
+            simulation.set_inputs(
+                BaseInputs {
+                    pose,
+                    velocity: [0.0; 3],
+                },
+                &NO_DERIVATIVES,
+            );
+            simulation.advance(t + 1e-3).unwrap();
+            let mut fresh = simulation.clone();
+            fresh.step_end = StepEndCache::default();
+            assert_eq!(simulation.evaluate(), fresh.evaluate(), "step {k}");
+            reused += usize::from(simulation.step_end.0.is_some());
+            // New inputs at the same time: the kept evaluation is not theirs.
+            if k % 50 == 0 {
+                simulation.set_inputs(
+                    BaseInputs {
+                        pose: [1e-6, 0.0, 0.0],
+                        velocity: [0.0; 3],
+                    },
+                    &NO_DERIVATIVES,
+                );
+                assert!(simulation.step_end.0.is_none());
+                let mut fresh = simulation.clone();
+                fresh.step_end = StepEndCache::default();
+                assert_eq!(simulation.evaluate(), fresh.evaluate());
+            }
+        }
+        assert_eq!(reused, 300);
     }
 
     #[test]
