@@ -502,7 +502,10 @@ fn fmi3_structure_checks_catch_mutations() {
         .split(' ')
         .map(str::to_string)
         .collect();
-    assert!(knowns.contains(&vr(Var::Mass)) && knowns.len() > 2, "{knowns:?}");
+    assert!(
+        knowns.contains(&vr(Var::Mass)) && knowns.len() > 2,
+        "{knowns:?}"
+    );
     let original = entry(&knowns);
     // platform.ax is an output but no state: not a known (put where it sorts).
     let mut with_output_list = knowns.clone();
