@@ -5,8 +5,12 @@
 //! - [`solver`]: the integrators.
 //! - [`variables`]: the one variable table both `modelDescription.xml` files
 //!   are generated from.
-//! - [`instance`]: the version-neutral FMU instance and its state machine;
-//!   `fmi2` and `fmi3` are the thin `extern "C"` layers over it.
+//! - [`instance`]: the version-neutral FMU instance and its state machine.
+//! - [`fmi`]: the FMI 2.0 / 3.0 C layers, generic over an [`fmi::FmiInstance`]
+//!   (the isolator's `Instance`, or [`fmi::model::ModelInstance`] for another
+//!   model), with the `export_fmi2!` / `export_fmi3!` macros that emit the C
+//!   symbols; [`fmi2`] and [`fmi3`] invoke them for the isolator (feature
+//!   `exports`, default).
 
 // Comparisons are written `!(x > 0.0)` on purpose: they are false for NaN,
 // so a NaN never passes a validity check.
@@ -17,9 +21,10 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod excitation;
-mod ffi;
+pub mod fmi;
 pub mod fmi2;
 pub mod fmi3;
+mod fmu;
 pub mod input;
 pub mod instance;
 pub mod logging;

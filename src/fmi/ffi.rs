@@ -1,8 +1,9 @@
 //! What the FMI 2.0 and FMI 3.0 C layers share: the component behind the
 //! opaque instance pointer, the panic guard every export runs in, and checked
-//! conversions of C pointers. `unsafe` lives only here and in `fmi2`/`fmi3`.
+//! conversions of C pointers. `unsafe` lives only here and in `fmi2`/`fmi3`
+//! (and the `src/fmi2.rs`/`src/fmi3.rs` exports their macros generate).
 
-use crate::instance::{Instance, ModeSet, SavedState, Status};
+use super::{FmiInstance, ModeSet, Status};
 use std::collections::HashSet;
 use std::ffi::{c_char, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -21,11 +22,14 @@ const MAGIC_FMI2: u64 = 0x4953_4f4c_4154_4f32; // "ISOLATO2"
 const MAGIC_FMI3: u64 = 0x4953_4f4c_4154_4f33; // "ISOLATO3"
 const MAGIC_FREED: u64 = 0xdead_dead_dead_dead;
 
-/// The object behind an `fmi2Component` / `fmi3Instance`.
-pub struct Component {
+/// The object behind an `fmi2Component` / `fmi3Instance`. `repr(C)` with
+/// the magic first, so that [`component`] reads it at offset 0 whatever the
+/// instance type.
+#[repr(C)]
+pub struct Component<I: FmiInstance> {
     magic: u64,
     /// The version-neutral instance.
-    pub instance: Instance,
+    pub instance: I,
     /// FMU states handed out and not yet freed, so that a pointer the master
     /// passes back can be checked before it is used.
     states: HashSet<usize>,
@@ -34,9 +38,9 @@ pub struct Component {
     pub panic_next_call: bool,
 }
 
-impl Component {
+impl<I: FmiInstance> Component<I> {
     /// Boxes a new component and returns its address as the opaque handle.
-    pub fn into_handle(api: Api, instance: Instance) -> *mut c_void {
+    pub fn into_handle(api: Api, instance: I) -> *mut c_void {
         let component = Box::new(Component {
             magic: match api {
                 Api::Fmi2 => MAGIC_FMI2,
@@ -51,20 +55,20 @@ impl Component {
     }
 
     /// Registers a saved state and returns its handle.
-    pub fn add_state(&mut self, state: Box<SavedState>) -> *mut c_void {
+    pub fn add_state(&mut self, state: Box<I::SavedState>) -> *mut c_void {
         let pointer = Box::into_raw(state);
         self.states.insert(pointer as usize);
         pointer.cast()
     }
 
     /// The saved state behind `handle`, if this component handed it out.
-    pub fn state_mut(&mut self, handle: *mut c_void) -> Option<&mut SavedState> {
+    pub fn state_mut(&mut self, handle: *mut c_void) -> Option<&mut I::SavedState> {
         if handle.is_null() || !self.states.contains(&(handle as usize)) {
             return None;
         }
         // SAFETY: the address is in `states`, so it came from `Box::into_raw`
         // in `add_state` and has not been freed (freeing removes it).
-        Some(unsafe { &mut *handle.cast::<SavedState>() })
+        Some(unsafe { &mut *handle.cast::<I::SavedState>() })
     }
 
     /// Frees a saved state; false if this component did not hand it out.
@@ -73,16 +77,16 @@ impl Component {
             return false;
         }
         // SAFETY: see `state_mut`; removed from the set first, so never freed twice.
-        drop(unsafe { Box::from_raw(handle.cast::<SavedState>()) });
+        drop(unsafe { Box::from_raw(handle.cast::<I::SavedState>()) });
         true
     }
 }
 
-impl Drop for Component {
+impl<I: FmiInstance> Drop for Component<I> {
     fn drop(&mut self) {
         for address in self.states.drain() {
-            // SAFETY: every address in `states` is a live `Box<SavedState>`.
-            drop(unsafe { Box::from_raw(address as *mut SavedState) });
+            // SAFETY: every address in `states` is a live `Box<I::SavedState>`.
+            drop(unsafe { Box::from_raw(address as *mut I::SavedState) });
         }
         self.magic = MAGIC_FREED;
     }
@@ -95,11 +99,14 @@ impl Drop for Component {
 /// a `Component` (any pointer an importer got from instantiate qualifies; a
 /// dangling one cannot be detected in general, but a freed component's magic
 /// is overwritten, which catches most double frees).
-pub unsafe fn component<'a>(handle: *mut c_void, api: Api) -> Option<&'a mut Component> {
-    if handle.is_null() || (handle as usize) % std::mem::align_of::<Component>() != 0 {
+pub unsafe fn component<'a, I: FmiInstance>(
+    handle: *mut c_void,
+    api: Api,
+) -> Option<&'a mut Component<I>> {
+    if handle.is_null() || (handle as usize) % std::mem::align_of::<Component<I>>() != 0 {
         return None;
     }
-    let component = handle.cast::<Component>();
+    let component = handle.cast::<Component<I>>();
     let expected = match api {
         Api::Fmi2 => MAGIC_FMI2,
         Api::Fmi3 => MAGIC_FMI3,
@@ -116,11 +123,11 @@ pub unsafe fn component<'a>(handle: *mut c_void, api: Api) -> Option<&'a mut Com
 ///
 /// # Safety
 /// As for [`component`].
-pub unsafe fn free_component(handle: *mut c_void, api: Api) {
+pub unsafe fn free_component<I: FmiInstance>(handle: *mut c_void, api: Api) {
     // SAFETY: forwarded contract.
-    if unsafe { component(handle, api) }.is_some() {
+    if unsafe { component::<I>(handle, api) }.is_some() {
         // SAFETY: a live component made by `Box::into_raw` in `into_handle`.
-        drop(unsafe { Box::from_raw(handle.cast::<Component>()) });
+        drop(unsafe { Box::from_raw(handle.cast::<Component<I>>()) });
     }
 }
 
@@ -129,15 +136,15 @@ pub unsafe fn free_component(handle: *mut c_void, api: Api) {
 ///
 /// # Safety
 /// As for [`component`].
-pub unsafe fn with_component(
+pub unsafe fn with_component<I: FmiInstance>(
     handle: *mut c_void,
     api: Api,
     function: &'static str,
     allowed: ModeSet,
-    body: impl FnOnce(&mut Component) -> Status,
+    body: impl FnOnce(&mut Component<I>) -> Status,
 ) -> Status {
     // SAFETY: forwarded contract.
-    let Some(component) = (unsafe { component(handle, api) }) else {
+    let Some(component) = (unsafe { component::<I>(handle, api) }) else {
         return Status::Error;
     };
     component.instance.enter(function);
@@ -209,13 +216,15 @@ thread_local! {
 ///
 /// # Safety
 /// As for [`component`].
-#[cfg(feature = "panic-hook")]
+#[cfg(all(feature = "panic-hook", feature = "exports"))]
 #[no_mangle]
 pub unsafe extern "C" fn coupled_isolator_test_panic_next_call(instance: *mut c_void) {
     guard((), || {
         for api in [Api::Fmi2, Api::Fmi3] {
             // SAFETY: forwarded contract.
-            if let Some(component) = unsafe { component(instance, api) } {
+            if let Some(component) =
+                unsafe { component::<crate::instance::Instance>(instance, api) }
+            {
                 component.panic_next_call = true;
             }
         }
@@ -225,7 +234,7 @@ pub unsafe extern "C" fn coupled_isolator_test_panic_next_call(instance: *mut c_
 /// Test hook (feature `panic-hook`, never in a shipped FMU): the next FMI call
 /// on this thread that runs without an instance (instantiate, free,
 /// fmi3GetVersion) panics inside its guard.
-#[cfg(feature = "panic-hook")]
+#[cfg(all(feature = "panic-hook", feature = "exports"))]
 #[no_mangle]
 pub extern "C" fn coupled_isolator_test_panic_next_guard() {
     PANIC_NEXT_GUARD.with(|flag| flag.set(true));
@@ -290,13 +299,13 @@ pub fn writable<T>(pointer: *mut T) -> bool {
 }
 
 /// Logs and returns Error for a pointer argument that cannot be used.
-pub fn bad_pointer(instance: &mut Instance, what: &str) -> Status {
+pub fn bad_pointer<I: FmiInstance>(instance: &mut I, what: &str) -> Status {
     instance.fail(&format!("{what} is a null or misaligned pointer"))
 }
 
 /// The FMU-state functions, the same in FMI 2.0 and 3.0 but for their names.
 /// `state` arguments are the importer's `fmiXFMUstate*`, `handle` its `fmiXFMUstate`.
-impl Component {
+impl<I: FmiInstance> Component<I> {
     fn unknown_state(&mut self) -> Status {
         self.instance
             .fail("the FMU state is neither null nor a state this instance handed out")
@@ -372,7 +381,7 @@ impl Component {
         let Some(saved) = self.state_mut(handle) else {
             return Err(self.unknown_state());
         };
-        Instance::serialize_state(saved).map_err(|message| self.instance.fail(&message))
+        I::serialize_state(saved).map_err(|message| self.instance.fail(&message))
     }
 
     /// Serialized FMU state size.
@@ -443,7 +452,7 @@ impl Component {
         let (Some(bytes), true) = (unsafe { slice(buffer, size) }, writable(state)) else {
             return bad_pointer(&mut self.instance, "serializedState or FMUstate");
         };
-        let saved = match Instance::deserialize_state(bytes) {
+        let saved = match I::deserialize_state(bytes) {
             Ok(saved) => saved,
             Err(message) => return self.instance.fail(&message),
         };

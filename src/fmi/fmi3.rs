@@ -1,4 +1,6 @@
-//! The FMI 3.0 Co-Simulation C API: a thin translation onto [`Instance`].
+//! The FMI 3.0 Model Exchange and Co-Simulation C API, generic over the
+//! instance type: a thin translation onto [`FmiInstance`]. The symbols are
+//! exported by [`export_fmi3!`](crate::export_fmi3) in each cdylib crate.
 //!
 //! Every export runs inside [`with_component`] (pointer check, mode check,
 //! panic guard) and checks each array pointer before use. The allowed modes
@@ -16,33 +18,32 @@
 
 #![allow(non_snake_case)]
 
-use crate::ffi::{
+use super::ffi::{
     self, bad_pointer, slice, slice_mut, string, with_component, writable, Api, Component,
 };
-use crate::instance::{Access, DiscardPolicy, Instance, LogSink, Mode, ModeSet, Status};
-use crate::logging::MODEL_IDENTIFIER;
+use super::{Access, DiscardPolicy, FmiInstance, LogSink, Mode, ModeSet, Status};
 use std::ffi::{c_char, c_int, c_void};
 
-type Fmi3Status = c_int;
-type Fmi3Boolean = bool;
-type Fmi3Instance = *mut c_void;
-type Fmi3InstanceEnvironment = *mut c_void;
-type Fmi3FmuState = *mut c_void;
-type Fmi3ValueReference = u32;
-type Fmi3Float64 = f64;
-type Fmi3Int32 = i32;
-type Fmi3Int64 = i64;
-type Fmi3Byte = u8;
-type Fmi3String = *const c_char;
+pub type Fmi3Status = c_int;
+pub type Fmi3Boolean = bool;
+pub type Fmi3Instance = *mut c_void;
+pub type Fmi3InstanceEnvironment = *mut c_void;
+pub type Fmi3FmuState = *mut c_void;
+pub type Fmi3ValueReference = u32;
+pub type Fmi3Float64 = f64;
+pub type Fmi3Int32 = i32;
+pub type Fmi3Int64 = i64;
+pub type Fmi3Byte = u8;
+pub type Fmi3String = *const c_char;
 /// `fmi3Binary`: `const fmi3Byte*`.
-type Fmi3Binary = *const Fmi3Byte;
+pub type Fmi3Binary = *const Fmi3Byte;
 /// `fmi3Clock`: `bool`.
-type Fmi3Clock = bool;
+pub type Fmi3Clock = bool;
 /// `fmi3DependencyKind` and `fmi3IntervalQualifier` are C enums (int-sized).
-type Fmi3Enum = c_int;
+pub type Fmi3Enum = c_int;
 
 /// `fmi3LogMessageCallback`: not variadic, the message is plain text.
-type Fmi3LogMessageCallback = unsafe extern "C" fn(
+pub type Fmi3LogMessageCallback = unsafe extern "C" fn(
     instance_environment: Fmi3InstanceEnvironment,
     status: Fmi3Status,
     category: Fmi3String,
@@ -51,7 +52,7 @@ type Fmi3LogMessageCallback = unsafe extern "C" fn(
 
 /// `fmi3IntermediateUpdateCallback` (accepted, never called: this FMU has
 /// no intermediate-update variables and never returns early).
-type Fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
+pub type Fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
     instance_environment: Fmi3InstanceEnvironment,
     intermediate_update_time: Fmi3Float64,
     intermediate_variable_set_requested: Fmi3Boolean,
@@ -63,9 +64,10 @@ type Fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
 );
 
 /// `fmi3ClockUpdateCallback` (Scheduled Execution, unsupported).
-type Fmi3ClockUpdateCallback = unsafe extern "C" fn(instance_environment: Fmi3InstanceEnvironment);
+pub type Fmi3ClockUpdateCallback =
+    unsafe extern "C" fn(instance_environment: Fmi3InstanceEnvironment);
 /// `fmi3LockPreemptionCallback` / `fmi3UnlockPreemptionCallback`.
-type Fmi3PreemptionCallback = unsafe extern "C" fn();
+pub type Fmi3PreemptionCallback = unsafe extern "C" fn();
 
 /// The importer's logger and environment, kept for the instance's lifetime.
 struct Fmi3Sink {
@@ -123,19 +125,19 @@ const STEP: ModeSet = ModeSet::of(&[Step]);
 /// # Safety
 /// `c` must be null or a pointer returned by `fmi3InstantiateCoSimulation`
 /// (see [`ffi::component`]).
-unsafe fn call(
+unsafe fn call<I: FmiInstance>(
     c: Fmi3Instance,
     function: &'static str,
     allowed: ModeSet,
-    body: impl FnOnce(&mut Component) -> Status,
+    body: impl FnOnce(&mut Component<I>) -> Status,
 ) -> Fmi3Status {
     // SAFETY: forwarded contract.
     to_c(unsafe { with_component(c, Api::Fmi3, function, allowed, body) })
 }
 
 /// All variables are scalars, so `nValues` must equal `nValueReferences`.
-fn check_counts(
-    instance: &mut Instance,
+fn check_counts<I: FmiInstance>(
+    instance: &mut I,
     n_value_references: usize,
     n_values: usize,
 ) -> Result<(), Status> {
@@ -148,7 +150,6 @@ fn check_counts(
     }
 }
 
-#[no_mangle]
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
     ffi::guard(c"3.0".as_ptr(), || c"3.0".as_ptr())
 }
@@ -177,8 +178,7 @@ fn report_instantiation_error(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation<I: FmiInstance>(
     instance_name: Fmi3String,
     instantiation_token: Fmi3String,
     _resource_path: Fmi3String,
@@ -209,7 +209,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         };
         // SAFETY: a NUL-terminated string or null, per the standard.
         let token = unsafe { string(instantiation_token) };
-        let expected = crate::variables::instantiation_token();
+        let expected = I::instantiation_token();
         if token.as_deref() != Some(expected) {
             report(&format!(
                 "instantiationToken {} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds",
@@ -219,7 +219,8 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         }
         if event_mode_used {
             report(&format!(
-                "eventModeUsed = true, but {MODEL_IDENTIFIER} has no Event Mode (hasEventMode = false); instantiate with eventModeUsed = false"
+                "eventModeUsed = true, but {} has no Event Mode (hasEventMode = false); instantiate with eventModeUsed = false",
+                I::MODEL_IDENTIFIER
             ));
             return std::ptr::null_mut();
         }
@@ -237,15 +238,14 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             }) as Box<dyn LogSink>
         });
         // always_log_problems = false: with loggingOn = false FMI 3.0 forbids calling logMessage.
-        let instance = Instance::new(&name, sink, logging_on, false);
-        Component::into_handle(Api::Fmi3, instance)
+        let instance = I::new(&name, sink, logging_on, false);
+        Component::<I>::into_handle(Api::Fmi3, instance)
     })
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+pub unsafe extern "C" fn fmi3InstantiateModelExchange<I: FmiInstance>(
     instance_name: Fmi3String,
     instantiation_token: Fmi3String,
     _resource_path: Fmi3String,
@@ -271,11 +271,18 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
         };
         // SAFETY: a NUL-terminated string or null, per the standard.
         let token = unsafe { string(instantiation_token) };
-        let expected = crate::variables::instantiation_token();
+        let expected = I::instantiation_token();
         if token.as_deref() != Some(expected) {
             report(&format!(
                 "instantiationToken {} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds",
                 token.as_deref().unwrap_or("(null)")
+            ));
+            return std::ptr::null_mut();
+        }
+        if !I::PROVIDES_MODEL_EXCHANGE {
+            report(&format!(
+                "{} supports Co-Simulation only (no <ModelExchange> element)",
+                I::MODEL_IDENTIFIER
             ));
             return std::ptr::null_mut();
         }
@@ -286,8 +293,8 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             }) as Box<dyn LogSink>
         });
         // always_log_problems = false: with loggingOn = false FMI 3.0 forbids calling logMessage.
-        let instance = Instance::new(&name, sink, logging_on, false).for_model_exchange();
-        Component::into_handle(Api::Fmi3, instance)
+        let instance = I::new(&name, sink, logging_on, false).for_model_exchange();
+        Component::<I>::into_handle(Api::Fmi3, instance)
     })
 }
 
@@ -295,8 +302,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
 ///
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution<I: FmiInstance>(
     _instance_name: Fmi3String,
     _instantiation_token: Fmi3String,
     _resource_path: Fmi3String,
@@ -315,7 +321,8 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
             logging_on,
             "fmi3InstantiateScheduledExecution",
             &format!(
-                "{MODEL_IDENTIFIER} supports Co-Simulation only (no <ScheduledExecution> element)"
+                "{} supports Co-Simulation only (no <ScheduledExecution> element)",
+                I::MODEL_IDENTIFIER
             ),
         );
         std::ptr::null_mut()
@@ -324,22 +331,22 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 /// # Safety
 /// `instance` null or from `fmi3InstantiateCoSimulation`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3FreeInstance(instance: Fmi3Instance) {
+pub unsafe extern "C" fn fmi3FreeInstance<I: FmiInstance>(instance: Fmi3Instance) {
     // SAFETY: forwarded contract; a foreign or null pointer is ignored.
-    ffi::guard((), || unsafe { ffi::free_component(instance, Api::Fmi3) });
+    ffi::guard((), || unsafe {
+        ffi::free_component::<I>(instance, Api::Fmi3)
+    });
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetDebugLogging(
+pub unsafe extern "C" fn fmi3SetDebugLogging<I: FmiInstance>(
     c: Fmi3Instance,
     logging_on: Fmi3Boolean,
     n_categories: usize,
     categories: *const Fmi3String,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         let instance = &mut component.instance;
         // SAFETY: `n_categories` pointers per the standard (NULL allowed when 0); null is checked.
         let Some(pointers) = (unsafe { slice(categories, n_categories) }) else {
@@ -357,13 +364,12 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
         instance.set_debug_logging(logging_on, &names)
     };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3SetDebugLogging", ANY, body) }
+    unsafe { call::<I>(c, "fmi3SetDebugLogging", ANY, body) }
 }
 
 /// # Safety
 /// `c` null or from `fmi3InstantiateCoSimulation`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterInitializationMode(
+pub unsafe extern "C" fn fmi3EnterInitializationMode<I: FmiInstance>(
     c: Fmi3Instance,
     tolerance_defined: Fmi3Boolean,
     tolerance: Fmi3Float64,
@@ -371,7 +377,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stop_time_defined: Fmi3Boolean,
     stop_time: Fmi3Float64,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         let instance = &mut component.instance;
         let status = instance.setup_experiment(
             tolerance_defined.then_some(tolerance),
@@ -384,16 +390,15 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
         instance.enter_initialization_mode()
     };
     // SAFETY: `c` is checked by `call`.
-    unsafe { call(c, "fmi3EnterInitializationMode", ModeSet::of(&[Inst]), body) }
+    unsafe { call::<I>(c, "fmi3EnterInitializationMode", ModeSet::of(&[Inst]), body) }
 }
 
 /// # Safety
 /// `c` null or from `fmi3InstantiateCoSimulation`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3ExitInitializationMode<I: FmiInstance>(c: Fmi3Instance) -> Fmi3Status {
     // SAFETY: checked by `call`.
     unsafe {
-        call(
+        call::<I>(
             c,
             "fmi3ExitInitializationMode",
             ModeSet::of(&[Init]),
@@ -406,11 +411,10 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Stat
 ///
 /// # Safety
 /// `c` null or from `fmi3InstantiateCoSimulation`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterStepMode(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3EnterStepMode<I: FmiInstance>(c: Fmi3Instance) -> Fmi3Status {
     // SAFETY: checked by `call`.
     unsafe {
-        call(c, "fmi3EnterStepMode", ANY, |component| {
+        call::<I>(c, "fmi3EnterStepMode", ANY, |component| {
             component.instance.fail(
                 "only used with Event Mode, which this FMU does not have (hasEventMode = false): \
                  fmi3ExitInitializationMode already enters Step Mode",
@@ -421,11 +425,10 @@ pub unsafe extern "C" fn fmi3EnterStepMode(c: Fmi3Instance) -> Fmi3Status {
 
 /// # Safety
 /// `c` null or from `fmi3InstantiateCoSimulation`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3Terminate(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3Terminate<I: FmiInstance>(c: Fmi3Instance) -> Fmi3Status {
     // SAFETY: checked by `call`.
     unsafe {
-        call(
+        call::<I>(
             c,
             "fmi3Terminate",
             ModeSet::of(&[Step, Evt, Cont]),
@@ -436,10 +439,9 @@ pub unsafe extern "C" fn fmi3Terminate(c: Fmi3Instance) -> Fmi3Status {
 
 /// # Safety
 /// `c` null or from `fmi3InstantiateCoSimulation`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3Reset(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3Reset<I: FmiInstance>(c: Fmi3Instance) -> Fmi3Status {
     // SAFETY: checked by `call`.
-    unsafe { call(c, "fmi3Reset", ANY, |component| component.instance.reset()) }
+    unsafe { call::<I>(c, "fmi3Reset", ANY, |component| component.instance.reset()) }
 }
 
 /// Shared body of the typed getters.
@@ -447,7 +449,7 @@ pub unsafe extern "C" fn fmi3Reset(c: Fmi3Instance) -> Fmi3Status {
 /// # Safety
 /// `vr` points to `nvr` and `value` to `n_values` elements, or they are null (checked).
 #[allow(clippy::too_many_arguments)]
-unsafe fn get_values<T: Copy>(
+unsafe fn get_values<I: FmiInstance, T: Copy>(
     c: Fmi3Instance,
     function: &'static str,
     access: Access,
@@ -457,7 +459,7 @@ unsafe fn get_values<T: Copy>(
     n_values: usize,
     convert: impl Fn(f64) -> T,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         let instance = &mut component.instance;
         if let Err(status) = check_counts(instance, nvr, n_values) {
             return status;
@@ -471,7 +473,7 @@ unsafe fn get_values<T: Copy>(
         instance.get(vrs, access, out, convert)
     };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, function, GETTERS, body) }
+    unsafe { call::<I>(c, function, GETTERS, body) }
 }
 
 /// Shared body of the typed setters.
@@ -479,7 +481,7 @@ unsafe fn get_values<T: Copy>(
 /// # Safety
 /// `vr` points to `nvr` and `value` to `n_values` elements, or they are null (checked).
 #[allow(clippy::too_many_arguments)]
-unsafe fn set_values<T: Copy>(
+unsafe fn set_values<I: FmiInstance, T: Copy>(
     c: Fmi3Instance,
     function: &'static str,
     access: Access,
@@ -489,7 +491,7 @@ unsafe fn set_values<T: Copy>(
     n_values: usize,
     convert: impl Fn(T) -> f64,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         let instance = &mut component.instance;
         if let Err(status) = check_counts(instance, nvr, n_values) {
             return status;
@@ -504,13 +506,12 @@ unsafe fn set_values<T: Copy>(
         instance.set(vrs, access, &values)
     };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, function, SETTERS, body) }
+    unsafe { call::<I>(c, function, SETTERS, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetFloat64(
+pub unsafe extern "C" fn fmi3GetFloat64<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -519,7 +520,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        get_values(
+        get_values::<I, _>(
             c,
             "fmi3GetFloat64",
             Access::Real,
@@ -534,8 +535,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetFloat64(
+pub unsafe extern "C" fn fmi3SetFloat64<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -544,7 +544,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        set_values(
+        set_values::<I, _>(
             c,
             "fmi3SetFloat64",
             Access::Real,
@@ -559,8 +559,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetInt32(
+pub unsafe extern "C" fn fmi3GetInt32<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -569,7 +568,7 @@ pub unsafe extern "C" fn fmi3GetInt32(
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        get_values(
+        get_values::<I, _>(
             c,
             "fmi3GetInt32",
             Access::Int32,
@@ -584,8 +583,7 @@ pub unsafe extern "C" fn fmi3GetInt32(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetInt32(
+pub unsafe extern "C" fn fmi3SetInt32<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -594,7 +592,7 @@ pub unsafe extern "C" fn fmi3SetInt32(
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        set_values(
+        set_values::<I, _>(
             c,
             "fmi3SetInt32",
             Access::Int32,
@@ -611,8 +609,7 @@ pub unsafe extern "C" fn fmi3SetInt32(
 ///
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetInt64(
+pub unsafe extern "C" fn fmi3GetInt64<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -621,7 +618,7 @@ pub unsafe extern "C" fn fmi3GetInt64(
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        get_values(
+        get_values::<I, _>(
             c,
             "fmi3GetInt64",
             Access::Int64,
@@ -638,8 +635,7 @@ pub unsafe extern "C" fn fmi3GetInt64(
 ///
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetInt64(
+pub unsafe extern "C" fn fmi3SetInt64<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -650,7 +646,7 @@ pub unsafe extern "C" fn fmi3SetInt64(
     // 2^53 rounds and is then refused by the instance as no item's value.
     // SAFETY: forwarded.
     unsafe {
-        set_values(
+        set_values::<I, _>(
             c,
             "fmi3SetInt64",
             Access::Int64,
@@ -665,8 +661,7 @@ pub unsafe extern "C" fn fmi3SetInt64(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetBoolean(
+pub unsafe extern "C" fn fmi3GetBoolean<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -677,7 +672,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     // `&mut [bool]` is ever formed over the caller's possibly uninitialized array.
     // SAFETY: forwarded; `bool` and `u8` have the same size and alignment.
     unsafe {
-        get_values(
+        get_values::<I, _>(
             c,
             "fmi3GetBoolean",
             Access::Boolean,
@@ -692,8 +687,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetBoolean(
+pub unsafe extern "C" fn fmi3SetBoolean<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -703,7 +697,7 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     // Read as bytes, any non-zero byte is true: a byte other than 0/1 from C is then no undefined behaviour.
     // SAFETY: forwarded; `bool` and `u8` have the same size and alignment.
     unsafe {
-        set_values(
+        set_values::<I, _>(
             c,
             "fmi3SetBoolean",
             Access::Boolean,
@@ -721,8 +715,8 @@ pub unsafe extern "C" fn fmi3SetBoolean(
 ///
 /// # Safety
 /// `vr` points to `nvr` elements or is null (checked).
-unsafe fn no_variables_of_type(
-    instance: &mut Instance,
+unsafe fn no_variables_of_type<I: FmiInstance>(
+    instance: &mut I,
     type_name: &str,
     vr: *const Fmi3ValueReference,
     nvr: usize,
@@ -745,14 +739,13 @@ macro_rules! unused_type_accessors {
         ///
         /// # Safety
         /// Pointers as the FMI 3.0 standard specifies.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
+                pub unsafe extern "C" fn $name<I: FmiInstance>(
             c: Fmi3Instance,
             value_references: *const Fmi3ValueReference,
             n_value_references: usize,
             $(_: $ty),*
         ) -> Fmi3Status {
-            let body = |component: &mut Component| {
+            let body = |component: &mut Component<I>| {
                 // SAFETY: `n_value_references` elements per the standard; null checked.
                 unsafe {
                     no_variables_of_type(
@@ -764,7 +757,7 @@ macro_rules! unused_type_accessors {
                 }
             };
             // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-            unsafe { call(c, stringify!($name), $modes, body) }
+            unsafe { call::<I>(c, stringify!($name), $modes, body) }
         }
     )*};
 }
@@ -794,8 +787,7 @@ unused_type_accessors! {
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+pub unsafe extern "C" fn fmi3GetOutputDerivatives<I: FmiInstance>(
     c: Fmi3Instance,
     value_references: *const Fmi3ValueReference,
     n_value_references: usize,
@@ -803,7 +795,7 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
     values: *mut Fmi3Float64,
     n_values: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         let instance = &mut component.instance;
         if let Err(status) = check_counts(instance, n_value_references, n_values) {
             return status;
@@ -819,14 +811,13 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
         instance.get_output_derivatives(vrs, orders, out)
     };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3GetOutputDerivatives", OUTPUT_DERIVATIVES, body) }
+    unsafe { call::<I>(c, "fmi3GetOutputDerivatives", OUTPUT_DERIVATIVES, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn fmi3DoStep(
+pub unsafe extern "C" fn fmi3DoStep<I: FmiInstance>(
     c: Fmi3Instance,
     current_communication_point: Fmi3Float64,
     communication_step_size: Fmi3Float64,
@@ -836,7 +827,7 @@ pub unsafe extern "C" fn fmi3DoStep(
     early_return: *mut Fmi3Boolean,
     last_successful_time: *mut Fmi3Float64,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         if !(writable(event_handling_needed)
             && writable(terminate_simulation)
             && writable(early_return)
@@ -866,85 +857,88 @@ pub unsafe extern "C" fn fmi3DoStep(
         result.status
     };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3DoStep", STEP, body) }
+    unsafe { call::<I>(c, "fmi3DoStep", STEP, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetFMUState(c: Fmi3Instance, state: *mut Fmi3FmuState) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3GetFMUState<I: FmiInstance>(
+    c: Fmi3Instance,
+    state: *mut Fmi3FmuState,
+) -> Fmi3Status {
     // SAFETY: the standard makes `state` a readable and writable handle pointer (checked for null).
-    let body = |component: &mut Component| unsafe { component.get_fmu_state(state) };
+    let body = |component: &mut Component<I>| unsafe { component.get_fmu_state(state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3GetFMUState", ANY, body) }
+    unsafe { call::<I>(c, "fmi3GetFMUState", ANY, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetFMUState(c: Fmi3Instance, state: Fmi3FmuState) -> Fmi3Status {
-    let body = |component: &mut Component| component.set_fmu_state(state);
+pub unsafe extern "C" fn fmi3SetFMUState<I: FmiInstance>(
+    c: Fmi3Instance,
+    state: Fmi3FmuState,
+) -> Fmi3Status {
+    let body = |component: &mut Component<I>| component.set_fmu_state(state);
     // SAFETY: `c` is checked by `call`; the state pointer is only used if this component handed it out.
-    unsafe { call(c, "fmi3SetFMUState", ANY, body) }
+    unsafe { call::<I>(c, "fmi3SetFMUState", ANY, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3FreeFMUState(c: Fmi3Instance, state: *mut Fmi3FmuState) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3FreeFMUState<I: FmiInstance>(
+    c: Fmi3Instance,
+    state: *mut Fmi3FmuState,
+) -> Fmi3Status {
     // SAFETY: the standard makes `state` a readable and writable handle pointer (checked for null).
-    let body = |component: &mut Component| unsafe { component.free_fmu_state(state) };
+    let body = |component: &mut Component<I>| unsafe { component.free_fmu_state(state) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3FreeFMUState", ANY, body) }
+    unsafe { call::<I>(c, "fmi3FreeFMUState", ANY, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize<I: FmiInstance>(
     c: Fmi3Instance,
     state: Fmi3FmuState,
     size: *mut usize,
 ) -> Fmi3Status {
     // SAFETY: the standard makes `size` a writable size_t (checked for null).
     let body =
-        |component: &mut Component| unsafe { component.serialized_fmu_state_size(state, size) };
+        |component: &mut Component<I>| unsafe { component.serialized_fmu_state_size(state, size) };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3SerializedFMUStateSize", ANY, body) }
+    unsafe { call::<I>(c, "fmi3SerializedFMUStateSize", ANY, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SerializeFMUState(
+pub unsafe extern "C" fn fmi3SerializeFMUState<I: FmiInstance>(
     c: Fmi3Instance,
     state: Fmi3FmuState,
     serialized_state: *mut Fmi3Byte,
     size: usize,
 ) -> Fmi3Status {
     // SAFETY: the standard makes the buffer `size` writable bytes (checked for null).
-    let body = |component: &mut Component| unsafe {
+    let body = |component: &mut Component<I>| unsafe {
         component.serialize_fmu_state(state, serialized_state, size, "fmi3SerializedFMUStateSize")
     };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3SerializeFMUState", ANY, body) }
+    unsafe { call::<I>(c, "fmi3SerializeFMUState", ANY, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3DeserializeFMUState(
+pub unsafe extern "C" fn fmi3DeserializeFMUState<I: FmiInstance>(
     c: Fmi3Instance,
     serialized_state: *const Fmi3Byte,
     size: usize,
     state: *mut Fmi3FmuState,
 ) -> Fmi3Status {
     // SAFETY: the standard makes the buffer `size` readable bytes and `state` a handle pointer (checked).
-    let body = |component: &mut Component| unsafe {
+    let body = |component: &mut Component<I>| unsafe {
         component.deserialize_fmu_state(serialized_state, size, state)
     };
     // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call(c, "fmi3DeserializeFMUState", ANY, body) }
+    unsafe { call::<I>(c, "fmi3DeserializeFMUState", ANY, body) }
 }
 
 const NO_EVENT_MODE: &str =
@@ -960,11 +954,10 @@ macro_rules! unsupported {
         ///
         /// # Safety
         /// `c` null or from `fmi3InstantiateCoSimulation`.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(c: Fmi3Instance, $(_: $ty),*) -> Fmi3Status {
-            let body = |component: &mut Component| component.instance.fail($reason);
+                pub unsafe extern "C" fn $name<I: FmiInstance>(c: Fmi3Instance, $(_: $ty),*) -> Fmi3Status {
+            let body = |component: &mut Component<I>| component.instance.fail($reason);
             // SAFETY: `c` is checked by `call`; no other argument is used.
-            unsafe { call(c, stringify!($name), ANY, body) }
+            unsafe { call::<I>(c, stringify!($name), ANY, body) }
         }
     )*};
 }
@@ -1045,14 +1038,14 @@ const MODEL_EXCHANGE_ONLY: &str =
 ///
 /// # Safety
 /// As for [`call`].
-unsafe fn call_model_exchange(
+unsafe fn call_model_exchange<I: FmiInstance>(
     c: Fmi3Instance,
     function: &'static str,
     allowed: ModeSet,
     co_simulation_reason: &'static str,
-    body: impl FnOnce(&mut Component) -> Status,
+    body: impl FnOnce(&mut Component<I>) -> Status,
 ) -> Fmi3Status {
-    let checked = |component: &mut Component| {
+    let checked = |component: &mut Component<I>| {
         if !component.instance.is_model_exchange() {
             return component.instance.fail(co_simulation_reason);
         }
@@ -1062,7 +1055,7 @@ unsafe fn call_model_exchange(
         body(component)
     };
     // SAFETY: forwarded contract.
-    unsafe { call(c, function, ANY, checked) }
+    unsafe { call::<I>(c, function, ANY, checked) }
 }
 
 /// Readers of the continuous-state vectors share their modes.
@@ -1070,11 +1063,10 @@ const STATE_READERS: ModeSet = ModeSet::of(&[Init, Evt, Cont, Term, Err_]);
 
 /// # Safety
 /// `c` null or from an instantiate function.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterEventMode(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3EnterEventMode<I: FmiInstance>(c: Fmi3Instance) -> Fmi3Status {
     // SAFETY: checked by `call_model_exchange`.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3EnterEventMode",
             ModeSet::of(&[Evt, Cont]),
@@ -1088,8 +1080,7 @@ pub unsafe extern "C" fn fmi3EnterEventMode(c: Fmi3Instance) -> Fmi3Status {
 ///
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates<I: FmiInstance>(
     c: Fmi3Instance,
     discrete_states_need_update: *mut Fmi3Boolean,
     terminate_simulation: *mut Fmi3Boolean,
@@ -1098,7 +1089,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     next_event_time_defined: *mut Fmi3Boolean,
     next_event_time: *mut Fmi3Float64,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         let flags = [
             discrete_states_need_update,
             terminate_simulation,
@@ -1120,7 +1111,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     };
     // SAFETY: `c` is checked by `call_model_exchange`; the pointers are checked before use.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3UpdateDiscreteStates",
             ModeSet::of(&[Evt]),
@@ -1132,11 +1123,12 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 
 /// # Safety
 /// `c` null or from an instantiate function.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode<I: FmiInstance>(
+    c: Fmi3Instance,
+) -> Fmi3Status {
     // SAFETY: checked by `call_model_exchange`.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3EnterContinuousTimeMode",
             ModeSet::of(&[Evt]),
@@ -1150,14 +1142,13 @@ pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: Fmi3Instance) -> Fmi3Sta
 ///
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep<I: FmiInstance>(
     c: Fmi3Instance,
     _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
     enter_event_mode: *mut Fmi3Boolean,
     terminate_simulation: *mut Fmi3Boolean,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         if !(writable(enter_event_mode) && writable(terminate_simulation)) {
             return bad_pointer(
                 &mut component.instance,
@@ -1173,7 +1164,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     };
     // SAFETY: `c` is checked by `call_model_exchange`; the pointers are checked before use.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3CompletedIntegratorStep",
             ModeSet::of(&[Cont]),
@@ -1185,11 +1176,13 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 
 /// # Safety
 /// `c` null or from an instantiate function.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetTime(c: Fmi3Instance, time: Fmi3Float64) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3SetTime<I: FmiInstance>(
+    c: Fmi3Instance,
+    time: Fmi3Float64,
+) -> Fmi3Status {
     // SAFETY: checked by `call_model_exchange`.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3SetTime",
             ModeSet::of(&[Evt, Cont]),
@@ -1201,13 +1194,12 @@ pub unsafe extern "C" fn fmi3SetTime(c: Fmi3Instance, time: Fmi3Float64) -> Fmi3
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetContinuousStates(
+pub unsafe extern "C" fn fmi3SetContinuousStates<I: FmiInstance>(
     c: Fmi3Instance,
     continuous_states: *const Fmi3Float64,
     n_continuous_states: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
         let Some(states) = (unsafe { slice(continuous_states, n_continuous_states) }) else {
             return bad_pointer(&mut component.instance, "continuousStates");
@@ -1216,7 +1208,7 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     };
     // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3SetContinuousStates",
             ModeSet::of(&[Cont]),
@@ -1228,13 +1220,12 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives<I: FmiInstance>(
     c: Fmi3Instance,
     derivatives: *mut Fmi3Float64,
     n_continuous_states: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
         let Some(out) = (unsafe { slice_mut(derivatives, n_continuous_states) }) else {
             return bad_pointer(&mut component.instance, "derivatives");
@@ -1243,7 +1234,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     };
     // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3GetContinuousStateDerivatives",
             STATE_READERS,
@@ -1255,8 +1246,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetEventIndicators(
+pub unsafe extern "C" fn fmi3GetEventIndicators<I: FmiInstance>(
     c: Fmi3Instance,
     _event_indicators: *mut Fmi3Float64,
     n_event_indicators: usize,
@@ -1264,7 +1254,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     // No indicators: the array (possibly NULL for n = 0) is never touched.
     // SAFETY: checked by `call_model_exchange`.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3GetEventIndicators",
             STATE_READERS,
@@ -1280,13 +1270,12 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStates(
+pub unsafe extern "C" fn fmi3GetContinuousStates<I: FmiInstance>(
     c: Fmi3Instance,
     continuous_states: *mut Fmi3Float64,
     n_continuous_states: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
         let Some(out) = (unsafe { slice_mut(continuous_states, n_continuous_states) }) else {
             return bad_pointer(&mut component.instance, "continuousStates");
@@ -1295,7 +1284,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     };
     // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3GetContinuousStates",
             STATE_READERS,
@@ -1307,13 +1296,12 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates<I: FmiInstance>(
     c: Fmi3Instance,
     nominals: *mut Fmi3Float64,
     n_continuous_states: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         // SAFETY: `n_continuous_states` elements per the standard; null/misalignment checked.
         let Some(out) = (unsafe { slice_mut(nominals, n_continuous_states) }) else {
             return bad_pointer(&mut component.instance, "nominals");
@@ -1322,7 +1310,7 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     };
     // SAFETY: `c` is checked by `call_model_exchange`; the array is checked before use.
     unsafe {
-        call_model_exchange(
+        call_model_exchange::<I>(
             c,
             "fmi3GetNominalsOfContinuousStates",
             ModeSet::of(&[Inst, Init, Evt, Cont, Term, Err_]),
@@ -1336,13 +1324,13 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
 ///
 /// # Safety
 /// `c` null or from an instantiate function; `n` writable or null (checked).
-unsafe fn get_count(
+unsafe fn get_count<I: FmiInstance>(
     c: Fmi3Instance,
     function: &'static str,
     n: *mut usize,
     count: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         if !writable(n) {
             return bad_pointer(&mut component.instance, "the count");
         }
@@ -1351,34 +1339,32 @@ unsafe fn get_count(
         Status::Ok
     };
     // SAFETY: `c` is checked by `call_model_exchange`; `n` is checked before use.
-    unsafe { call_model_exchange(c, function, ANY, MODEL_EXCHANGE_ONLY, body) }
+    unsafe { call_model_exchange::<I>(c, function, ANY, MODEL_EXCHANGE_ONLY, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators<I: FmiInstance>(
     c: Fmi3Instance,
     n_event_indicators: *mut usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded.
-    unsafe { get_count(c, "fmi3GetNumberOfEventIndicators", n_event_indicators, 0) }
+    unsafe { get_count::<I>(c, "fmi3GetNumberOfEventIndicators", n_event_indicators, 0) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates<I: FmiInstance>(
     c: Fmi3Instance,
     n_continuous_states: *mut usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        get_count(
+        get_count::<I>(
             c,
             "fmi3GetNumberOfContinuousStates",
             n_continuous_states,
-            crate::instance::CONTINUOUS_STATES,
+            I::CONTINUOUS_STATES,
         )
     }
 }
@@ -1389,7 +1375,7 @@ pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies for these functions.
 #[allow(clippy::too_many_arguments)]
-unsafe fn derivatives(
+unsafe fn derivatives<I: FmiInstance>(
     c: Fmi3Instance,
     function: &'static str,
     adjoint: bool,
@@ -1402,7 +1388,7 @@ unsafe fn derivatives(
     sensitivity: *mut Fmi3Float64,
     n_sensitivity: usize,
 ) -> Fmi3Status {
-    let body = |component: &mut Component| {
+    let body = |component: &mut Component<I>| {
         let instance = &mut component.instance;
         let (seed_len, sensitivity_len) = if adjoint {
             (n_unknowns, n_knowns)
@@ -1444,14 +1430,13 @@ unsafe fn derivatives(
     };
     let allowed = ModeSet::of(&[Init, Step, Fail, Evt, Cont, Term, Err_]);
     // SAFETY: `c` is checked by `call`; the other pointers are checked before use.
-    unsafe { call(c, function, allowed, body) }
+    unsafe { call::<I>(c, function, allowed, body) }
 }
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative<I: FmiInstance>(
     c: Fmi3Instance,
     unknowns: *const Fmi3ValueReference,
     n_unknowns: usize,
@@ -1464,7 +1449,7 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        derivatives(
+        derivatives::<I>(
             c,
             "fmi3GetDirectionalDerivative",
             false,
@@ -1482,9 +1467,8 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
 
 /// # Safety
 /// Pointers as the FMI 3.0 standard specifies.
-#[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+pub unsafe extern "C" fn fmi3GetAdjointDerivative<I: FmiInstance>(
     c: Fmi3Instance,
     unknowns: *const Fmi3ValueReference,
     n_unknowns: usize,
@@ -1497,7 +1481,7 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
 ) -> Fmi3Status {
     // SAFETY: forwarded.
     unsafe {
-        derivatives(
+        derivatives::<I>(
             c,
             "fmi3GetAdjointDerivative",
             true,
@@ -1511,4 +1495,1633 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
             n_sensitivity,
         )
     }
+}
+
+// ---- export macro: generated from the functions above by
+// scripts/gen-export-macros.py (rerun it after adding or changing an export;
+// the panic-guard test calls every exported symbol)
+
+/// Exports the 75 FMI 3.0 functions for `$instance` (a type
+/// implementing [`FmiInstance`](crate::fmi::FmiInstance)) as unmangled C
+/// symbols. Invoke it once, at the top level of a module, in the crate that
+/// builds the FMU's cdylib.
+#[macro_export]
+macro_rules! export_fmi3 {
+    ($instance:ty) => {
+        /// `fmi3GetVersion` (the same for every model).
+        #[no_mangle]
+        pub extern "C" fn fmi3GetVersion() -> *const ::std::ffi::c_char {
+            $crate::fmi::fmi3::fmi3GetVersion()
+        }
+        /// `fmi3InstantiateCoSimulation` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+            instance_name: $crate::fmi::fmi3::Fmi3String,
+            instantiation_token: $crate::fmi::fmi3::Fmi3String,
+            _resource_path: $crate::fmi::fmi3::Fmi3String,
+            _visible: $crate::fmi::fmi3::Fmi3Boolean,
+            logging_on: $crate::fmi::fmi3::Fmi3Boolean,
+            event_mode_used: $crate::fmi::fmi3::Fmi3Boolean,
+            _early_return_allowed: $crate::fmi::fmi3::Fmi3Boolean,
+            _required_intermediate_variables: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_required_intermediate_variables: usize,
+            instance_environment: $crate::fmi::fmi3::Fmi3InstanceEnvironment,
+            log_message: Option<$crate::fmi::fmi3::Fmi3LogMessageCallback>,
+            _intermediate_update: Option<$crate::fmi::fmi3::Fmi3IntermediateUpdateCallback>,
+        ) -> $crate::fmi::fmi3::Fmi3Instance {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3InstantiateCoSimulation::<$instance>(
+                    instance_name,
+                    instantiation_token,
+                    _resource_path,
+                    _visible,
+                    logging_on,
+                    event_mode_used,
+                    _early_return_allowed,
+                    _required_intermediate_variables,
+                    n_required_intermediate_variables,
+                    instance_environment,
+                    log_message,
+                    _intermediate_update,
+                )
+            }
+        }
+        /// `fmi3InstantiateModelExchange` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+            instance_name: $crate::fmi::fmi3::Fmi3String,
+            instantiation_token: $crate::fmi::fmi3::Fmi3String,
+            _resource_path: $crate::fmi::fmi3::Fmi3String,
+            _visible: $crate::fmi::fmi3::Fmi3Boolean,
+            logging_on: $crate::fmi::fmi3::Fmi3Boolean,
+            instance_environment: $crate::fmi::fmi3::Fmi3InstanceEnvironment,
+            log_message: Option<$crate::fmi::fmi3::Fmi3LogMessageCallback>,
+        ) -> $crate::fmi::fmi3::Fmi3Instance {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3InstantiateModelExchange::<$instance>(
+                    instance_name,
+                    instantiation_token,
+                    _resource_path,
+                    _visible,
+                    logging_on,
+                    instance_environment,
+                    log_message,
+                )
+            }
+        }
+        /// `fmi3InstantiateScheduledExecution` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+            _instance_name: $crate::fmi::fmi3::Fmi3String,
+            _instantiation_token: $crate::fmi::fmi3::Fmi3String,
+            _resource_path: $crate::fmi::fmi3::Fmi3String,
+            _visible: $crate::fmi::fmi3::Fmi3Boolean,
+            logging_on: $crate::fmi::fmi3::Fmi3Boolean,
+            instance_environment: $crate::fmi::fmi3::Fmi3InstanceEnvironment,
+            log_message: Option<$crate::fmi::fmi3::Fmi3LogMessageCallback>,
+            _clock_update: Option<$crate::fmi::fmi3::Fmi3ClockUpdateCallback>,
+            _lock_preemption: Option<$crate::fmi::fmi3::Fmi3PreemptionCallback>,
+            _unlock_preemption: Option<$crate::fmi::fmi3::Fmi3PreemptionCallback>,
+        ) -> $crate::fmi::fmi3::Fmi3Instance {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3InstantiateScheduledExecution::<$instance>(
+                    _instance_name,
+                    _instantiation_token,
+                    _resource_path,
+                    _visible,
+                    logging_on,
+                    instance_environment,
+                    log_message,
+                    _clock_update,
+                    _lock_preemption,
+                    _unlock_preemption,
+                )
+            }
+        }
+        /// `fmi3FreeInstance` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3FreeInstance(instance: $crate::fmi::fmi3::Fmi3Instance) {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3FreeInstance::<$instance>(instance) }
+        }
+        /// `fmi3SetDebugLogging` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetDebugLogging(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            logging_on: $crate::fmi::fmi3::Fmi3Boolean,
+            n_categories: usize,
+            categories: *const $crate::fmi::fmi3::Fmi3String,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetDebugLogging::<$instance>(
+                    c,
+                    logging_on,
+                    n_categories,
+                    categories,
+                )
+            }
+        }
+        /// `fmi3EnterInitializationMode` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3EnterInitializationMode(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            tolerance_defined: $crate::fmi::fmi3::Fmi3Boolean,
+            tolerance: $crate::fmi::fmi3::Fmi3Float64,
+            start_time: $crate::fmi::fmi3::Fmi3Float64,
+            stop_time_defined: $crate::fmi::fmi3::Fmi3Boolean,
+            stop_time: $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3EnterInitializationMode::<$instance>(
+                    c,
+                    tolerance_defined,
+                    tolerance,
+                    start_time,
+                    stop_time_defined,
+                    stop_time,
+                )
+            }
+        }
+        /// `fmi3ExitInitializationMode` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3ExitInitializationMode(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3ExitInitializationMode::<$instance>(c) }
+        }
+        /// `fmi3EnterStepMode` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3EnterStepMode(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3EnterStepMode::<$instance>(c) }
+        }
+        /// `fmi3Terminate` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3Terminate(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3Terminate::<$instance>(c) }
+        }
+        /// `fmi3Reset` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3Reset(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3Reset::<$instance>(c) }
+        }
+        /// `fmi3GetFloat64` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetFloat64(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetFloat64::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetFloat64` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetFloat64(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const $crate::fmi::fmi3::Fmi3Float64,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetFloat64::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetInt32` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetInt32(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut $crate::fmi::fmi3::Fmi3Int32,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetInt32::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetInt32` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetInt32(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const $crate::fmi::fmi3::Fmi3Int32,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetInt32::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetInt64` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetInt64(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut $crate::fmi::fmi3::Fmi3Int64,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetInt64::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetInt64` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetInt64(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const $crate::fmi::fmi3::Fmi3Int64,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetInt64::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetBoolean` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetBoolean(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetBoolean::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetBoolean` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetBoolean(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const $crate::fmi::fmi3::Fmi3Boolean,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetBoolean::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetOutputDerivatives` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            orders: *const $crate::fmi::fmi3::Fmi3Int32,
+            values: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetOutputDerivatives::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    orders,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3DoStep` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3DoStep(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            current_communication_point: $crate::fmi::fmi3::Fmi3Float64,
+            communication_step_size: $crate::fmi::fmi3::Fmi3Float64,
+            _no_set_fmu_state_prior_to_current_point: $crate::fmi::fmi3::Fmi3Boolean,
+            event_handling_needed: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            terminate_simulation: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            early_return: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            last_successful_time: *mut $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3DoStep::<$instance>(
+                    c,
+                    current_communication_point,
+                    communication_step_size,
+                    _no_set_fmu_state_prior_to_current_point,
+                    event_handling_needed,
+                    terminate_simulation,
+                    early_return,
+                    last_successful_time,
+                )
+            }
+        }
+        /// `fmi3GetFMUState` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetFMUState(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            state: *mut $crate::fmi::fmi3::Fmi3FmuState,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3GetFMUState::<$instance>(c, state) }
+        }
+        /// `fmi3SetFMUState` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetFMUState(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            state: $crate::fmi::fmi3::Fmi3FmuState,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3SetFMUState::<$instance>(c, state) }
+        }
+        /// `fmi3FreeFMUState` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3FreeFMUState(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            state: *mut $crate::fmi::fmi3::Fmi3FmuState,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3FreeFMUState::<$instance>(c, state) }
+        }
+        /// `fmi3SerializedFMUStateSize` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            state: $crate::fmi::fmi3::Fmi3FmuState,
+            size: *mut usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3SerializedFMUStateSize::<$instance>(c, state, size) }
+        }
+        /// `fmi3SerializeFMUState` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SerializeFMUState(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            state: $crate::fmi::fmi3::Fmi3FmuState,
+            serialized_state: *mut $crate::fmi::fmi3::Fmi3Byte,
+            size: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SerializeFMUState::<$instance>(
+                    c,
+                    state,
+                    serialized_state,
+                    size,
+                )
+            }
+        }
+        /// `fmi3DeserializeFMUState` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3DeserializeFMUState(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            serialized_state: *const $crate::fmi::fmi3::Fmi3Byte,
+            size: usize,
+            state: *mut $crate::fmi::fmi3::Fmi3FmuState,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3DeserializeFMUState::<$instance>(
+                    c,
+                    serialized_state,
+                    size,
+                    state,
+                )
+            }
+        }
+        /// `fmi3EnterEventMode` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3EnterEventMode(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3EnterEventMode::<$instance>(c) }
+        }
+        /// `fmi3UpdateDiscreteStates` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            discrete_states_need_update: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            terminate_simulation: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            nominals_of_continuous_states_changed: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            values_of_continuous_states_changed: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            next_event_time_defined: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            next_event_time: *mut $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3UpdateDiscreteStates::<$instance>(
+                    c,
+                    discrete_states_need_update,
+                    terminate_simulation,
+                    nominals_of_continuous_states_changed,
+                    values_of_continuous_states_changed,
+                    next_event_time_defined,
+                    next_event_time,
+                )
+            }
+        }
+        /// `fmi3EnterContinuousTimeMode` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3EnterContinuousTimeMode::<$instance>(c) }
+        }
+        /// `fmi3CompletedIntegratorStep` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            _no_set_fmu_state_prior_to_current_point: $crate::fmi::fmi3::Fmi3Boolean,
+            enter_event_mode: *mut $crate::fmi::fmi3::Fmi3Boolean,
+            terminate_simulation: *mut $crate::fmi::fmi3::Fmi3Boolean,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3CompletedIntegratorStep::<$instance>(
+                    c,
+                    _no_set_fmu_state_prior_to_current_point,
+                    enter_event_mode,
+                    terminate_simulation,
+                )
+            }
+        }
+        /// `fmi3SetTime` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetTime(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            time: $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3SetTime::<$instance>(c, time) }
+        }
+        /// `fmi3SetContinuousStates` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetContinuousStates(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            continuous_states: *const $crate::fmi::fmi3::Fmi3Float64,
+            n_continuous_states: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetContinuousStates::<$instance>(
+                    c,
+                    continuous_states,
+                    n_continuous_states,
+                )
+            }
+        }
+        /// `fmi3GetContinuousStateDerivatives` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            derivatives: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_continuous_states: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetContinuousStateDerivatives::<$instance>(
+                    c,
+                    derivatives,
+                    n_continuous_states,
+                )
+            }
+        }
+        /// `fmi3GetEventIndicators` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetEventIndicators(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            _event_indicators: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_event_indicators: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetEventIndicators::<$instance>(
+                    c,
+                    _event_indicators,
+                    n_event_indicators,
+                )
+            }
+        }
+        /// `fmi3GetContinuousStates` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetContinuousStates(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            continuous_states: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_continuous_states: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetContinuousStates::<$instance>(
+                    c,
+                    continuous_states,
+                    n_continuous_states,
+                )
+            }
+        }
+        /// `fmi3GetNominalsOfContinuousStates` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            nominals: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_continuous_states: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetNominalsOfContinuousStates::<$instance>(
+                    c,
+                    nominals,
+                    n_continuous_states,
+                )
+            }
+        }
+        /// `fmi3GetNumberOfEventIndicators` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            n_event_indicators: *mut usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetNumberOfEventIndicators::<$instance>(
+                    c,
+                    n_event_indicators,
+                )
+            }
+        }
+        /// `fmi3GetNumberOfContinuousStates` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            n_continuous_states: *mut usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetNumberOfContinuousStates::<$instance>(
+                    c,
+                    n_continuous_states,
+                )
+            }
+        }
+        /// `fmi3GetDirectionalDerivative` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            unknowns: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_unknowns: usize,
+            knowns: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_knowns: usize,
+            seed: *const $crate::fmi::fmi3::Fmi3Float64,
+            n_seed: usize,
+            sensitivity: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_sensitivity: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetDirectionalDerivative::<$instance>(
+                    c,
+                    unknowns,
+                    n_unknowns,
+                    knowns,
+                    n_knowns,
+                    seed,
+                    n_seed,
+                    sensitivity,
+                    n_sensitivity,
+                )
+            }
+        }
+        /// `fmi3GetAdjointDerivative` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            unknowns: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_unknowns: usize,
+            knowns: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_knowns: usize,
+            seed: *const $crate::fmi::fmi3::Fmi3Float64,
+            n_seed: usize,
+            sensitivity: *mut $crate::fmi::fmi3::Fmi3Float64,
+            n_sensitivity: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetAdjointDerivative::<$instance>(
+                    c,
+                    unknowns,
+                    n_unknowns,
+                    knowns,
+                    n_knowns,
+                    seed,
+                    n_seed,
+                    sensitivity,
+                    n_sensitivity,
+                )
+            }
+        }
+        /// `fmi3GetFloat32` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetFloat32(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut f32,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetFloat32::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetInt8` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetInt8(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut i8,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetInt8::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetUInt8` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetUInt8(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut u8,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetUInt8::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetInt16` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetInt16(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut i16,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetInt16::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetUInt16` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetUInt16(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut u16,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetUInt16::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetUInt32` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetUInt32(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut u32,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetUInt32::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetUInt64` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetUInt64(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut u64,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetUInt64::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetString` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetString(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut $crate::fmi::fmi3::Fmi3String,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetString::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetBinary` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetBinary(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            value_sizes: *mut usize,
+            values: *mut $crate::fmi::fmi3::Fmi3Binary,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetBinary::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    value_sizes,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3GetClock` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetClock(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut $crate::fmi::fmi3::Fmi3Clock,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetClock::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                )
+            }
+        }
+        /// `fmi3SetFloat32` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetFloat32(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const f32,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetFloat32::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetInt8` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetInt8(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const i8,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetInt8::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetUInt8` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetUInt8(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const u8,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetUInt8::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetInt16` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetInt16(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const i16,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetInt16::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetUInt16` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetUInt16(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const u16,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetUInt16::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetUInt32` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetUInt32(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const u32,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetUInt32::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetUInt64` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetUInt64(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const u64,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetUInt64::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetString` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetString(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const $crate::fmi::fmi3::Fmi3String,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetString::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetBinary` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetBinary(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            value_sizes: *const usize,
+            values: *const $crate::fmi::fmi3::Fmi3Binary,
+            n_values: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetBinary::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    value_sizes,
+                    values,
+                    n_values,
+                )
+            }
+        }
+        /// `fmi3SetClock` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetClock(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            values: *const $crate::fmi::fmi3::Fmi3Clock,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetClock::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    values,
+                )
+            }
+        }
+        /// `fmi3EnterConfigurationMode` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3EnterConfigurationMode(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3EnterConfigurationMode::<$instance>(c) }
+        }
+        /// `fmi3ExitConfigurationMode` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3ExitConfigurationMode(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3ExitConfigurationMode::<$instance>(c) }
+        }
+        /// `fmi3GetNumberOfVariableDependencies` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_reference: $crate::fmi::fmi3::Fmi3ValueReference,
+            n_dependencies: *mut usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetNumberOfVariableDependencies::<$instance>(
+                    c,
+                    value_reference,
+                    n_dependencies,
+                )
+            }
+        }
+        /// `fmi3GetVariableDependencies` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetVariableDependencies(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            dependent: $crate::fmi::fmi3::Fmi3ValueReference,
+            element_indices_of_dependent: *mut usize,
+            independents: *mut $crate::fmi::fmi3::Fmi3ValueReference,
+            element_indices_of_independents: *mut usize,
+            dependency_kinds: *mut $crate::fmi::fmi3::Fmi3Enum,
+            n_dependencies: usize,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetVariableDependencies::<$instance>(
+                    c,
+                    dependent,
+                    element_indices_of_dependent,
+                    independents,
+                    element_indices_of_independents,
+                    dependency_kinds,
+                    n_dependencies,
+                )
+            }
+        }
+        /// `fmi3GetIntervalDecimal` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            intervals: *mut $crate::fmi::fmi3::Fmi3Float64,
+            qualifiers: *mut $crate::fmi::fmi3::Fmi3Enum,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetIntervalDecimal::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    intervals,
+                    qualifiers,
+                )
+            }
+        }
+        /// `fmi3GetIntervalFraction` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetIntervalFraction(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            counters: *mut u64,
+            resolutions: *mut u64,
+            qualifiers: *mut $crate::fmi::fmi3::Fmi3Enum,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetIntervalFraction::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    counters,
+                    resolutions,
+                    qualifiers,
+                )
+            }
+        }
+        /// `fmi3GetShiftDecimal` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetShiftDecimal(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            shifts: *mut $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetShiftDecimal::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    shifts,
+                )
+            }
+        }
+        /// `fmi3GetShiftFraction` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetShiftFraction(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            counters: *mut u64,
+            resolutions: *mut u64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3GetShiftFraction::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    counters,
+                    resolutions,
+                )
+            }
+        }
+        /// `fmi3SetIntervalDecimal` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            intervals: *const $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetIntervalDecimal::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    intervals,
+                )
+            }
+        }
+        /// `fmi3SetIntervalFraction` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetIntervalFraction(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            counters: *const u64,
+            resolutions: *const u64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetIntervalFraction::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    counters,
+                    resolutions,
+                )
+            }
+        }
+        /// `fmi3SetShiftDecimal` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetShiftDecimal(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            shifts: *const $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetShiftDecimal::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    shifts,
+                )
+            }
+        }
+        /// `fmi3SetShiftFraction` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3SetShiftFraction(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            value_references: *const $crate::fmi::fmi3::Fmi3ValueReference,
+            n_value_references: usize,
+            counters: *const u64,
+            resolutions: *const u64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3SetShiftFraction::<$instance>(
+                    c,
+                    value_references,
+                    n_value_references,
+                    counters,
+                    resolutions,
+                )
+            }
+        }
+        /// `fmi3EvaluateDiscreteStates` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe { $crate::fmi::fmi3::fmi3EvaluateDiscreteStates::<$instance>(c) }
+        }
+        /// `fmi3ActivateModelPartition` of this model (the generic layer does the work).
+        ///
+        /// # Safety
+        /// Pointers as the FMI 3.0 standard specifies.
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3ActivateModelPartition(
+            c: $crate::fmi::fmi3::Fmi3Instance,
+            clock_reference: $crate::fmi::fmi3::Fmi3ValueReference,
+            activation_time: $crate::fmi::fmi3::Fmi3Float64,
+        ) -> $crate::fmi::fmi3::Fmi3Status {
+            // SAFETY: the importer's arguments are passed on unchanged; the generic layer checks them.
+            unsafe {
+                $crate::fmi::fmi3::fmi3ActivateModelPartition::<$instance>(
+                    c,
+                    clock_reference,
+                    activation_time,
+                )
+            }
+        }
+    };
 }
