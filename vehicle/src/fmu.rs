@@ -1,0 +1,517 @@
+//! The vehicle as an FMU model: its variable table and its [`FmuModel`] implementation, which
+//! the generic FMI layer of the isolator crate ([`coupled_isolator::fmi`]) turns into an FMI
+//! 2.0 / 3.0 Co-Simulation FMU. The C symbols are exported by the `vehicle-fmu` cdylib crate;
+//! this module has no `unsafe` and no FMI C types.
+//!
+//! Interface (the isolator's base axes, `crate::half_car`): inputs `mount.fx`, `mount.fy`,
+//! `mount.torque` take the isolator's `base.fx/.fy/.torque`; outputs `mount.x .y .theta .vx .vy
+//! .omega` are the isolator's `base.*` inputs (mount motion relative to the static equilibrium
+//! under `mount.restingFy`), `mount.ax .ay .alpha` the mount's acceleration. No enumerations
+//! (libcosim ignores them): the road class is an Integer 1..5 for A..E.
+
+use std::sync::OnceLock;
+
+use coupled_isolator::fmi::model::{instantiation_token_of, FmuModel, ModelVariable, StepFailure};
+use coupled_isolator::variables::{Causality, Unit, Variability};
+
+use crate::half_car::{HalfCarParameters, MountLoad};
+use crate::road::{RoadClass, RoadSettings};
+use crate::simulation::{Vehicle, VehicleSettings, VehicleState, DEFAULT_PAYLOAD_WEIGHT};
+
+/// The shared library's name inside the FMU, and the model name.
+pub const MODEL_IDENTIFIER: &str = "VehicleRoadInput";
+
+/// Value references: the index of each variable in [`VARIABLES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u32)]
+#[allow(missing_docs)]
+pub enum Var {
+    Time,
+    BodyMass,
+    BodyPitchInertia,
+    CgToFrontAxle,
+    CgToRearAxle,
+    FrontAxleMass,
+    RearAxleMass,
+    FrontSuspensionStiffness,
+    RearSuspensionStiffness,
+    FrontSuspensionDamping,
+    RearSuspensionDamping,
+    FrontTyreStiffness,
+    RearTyreStiffness,
+    FrontTyreDamping,
+    RearTyreDamping,
+    MountLongitudinal,
+    MountHeight,
+    Gravity,
+    RoadClass,
+    RoadSeed,
+    RoadFadeInLength,
+    Speed,
+    MountRestingFy,
+    SolverRelativeTolerance,
+    SolverAbsoluteTolerance,
+    SolverMaxStep,
+    MountFx,
+    MountFy,
+    MountTorque,
+    MountX,
+    MountY,
+    MountTheta,
+    MountVx,
+    MountVy,
+    MountOmega,
+    MountAx,
+    MountAy,
+    MountAlpha,
+    RoadHeightFront,
+    RoadHeightRear,
+    TyreForceFront,
+    TyreForceRear,
+    Distance,
+}
+
+impl Var {
+    /// Its value reference.
+    pub const fn vr(self) -> u32 {
+        self as u32
+    }
+    /// Its index in [`VARIABLES`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Number of variables.
+pub const VARIABLE_COUNT: usize = Var::Distance as usize + 1;
+
+const POSITIVE: Option<f64> = Some(0.0);
+const fn parameter(
+    name: &'static str,
+    start: f64,
+    unit: &'static str,
+    description: &'static str,
+) -> ModelVariable {
+    ModelVariable::parameter(name, start, unit, POSITIVE, None, description)
+}
+const fn output(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+) -> ModelVariable {
+    ModelVariable::output(name, unit, false, description)
+}
+
+/// The table; [`Var`] names the rows (a test checks the two agree).
+pub static VARIABLES: [ModelVariable; VARIABLE_COUNT] = {
+    let car = HalfCarParameters {
+        body_mass: 1500.0,
+        pitch_inertia: 3300.0,
+        cg_to_front_axle: 1.3,
+        cg_to_rear_axle: 1.7,
+        front_unsprung_mass: 80.0,
+        rear_unsprung_mass: 90.0,
+        front_suspension_stiffness: 40.0e3,
+        rear_suspension_stiffness: 50.0e3,
+        front_suspension_damping: 3500.0,
+        rear_suspension_damping: 3500.0,
+        front_tyre_stiffness: 450.0e3,
+        rear_tyre_stiffness: 450.0e3,
+        front_tyre_damping: 0.0,
+        rear_tyre_damping: 0.0,
+        mount_longitudinal: -1.0,
+        mount_height: -0.15,
+        gravity: 9.81,
+    };
+    [
+        ModelVariable {
+            unit: Some("s"),
+            ..ModelVariable::new("time", Causality::Independent, Variability::Continuous, "Simulation time")
+        },
+        parameter("body.mass", car.body_mass, "kg", "Sprung (body) mass"),
+        parameter("body.pitchInertia", car.pitch_inertia, "kg.m2", "Body pitch inertia about the centre of gravity"),
+        parameter("body.cgToFrontAxle", car.cg_to_front_axle, "m", "Centre of gravity to front axle (a)"),
+        parameter("body.cgToRearAxle", car.cg_to_rear_axle, "m", "Centre of gravity to rear axle (b)"),
+        parameter("frontAxle.mass", car.front_unsprung_mass, "kg", "Front unsprung mass (wheels, axle)"),
+        parameter("rearAxle.mass", car.rear_unsprung_mass, "kg", "Rear unsprung mass"),
+        parameter("frontSuspension.stiffness", car.front_suspension_stiffness, "N/m", "Front suspension spring rate (both sides)"),
+        parameter("rearSuspension.stiffness", car.rear_suspension_stiffness, "N/m", "Rear suspension spring rate"),
+        parameter("frontSuspension.damping", car.front_suspension_damping, "N.s/m", "Front damper rate"),
+        parameter("rearSuspension.damping", car.rear_suspension_damping, "N.s/m", "Rear damper rate"),
+        parameter("frontTyre.stiffness", car.front_tyre_stiffness, "N/m", "Front tyre rate (both tyres)"),
+        parameter("rearTyre.stiffness", car.rear_tyre_stiffness, "N/m", "Rear tyre rate"),
+        parameter("frontTyre.damping", car.front_tyre_damping, "N.s/m", "Front tyre damping"),
+        parameter("rearTyre.damping", car.rear_tyre_damping, "N.s/m", "Rear tyre damping"),
+        ModelVariable::parameter("mount.longitudinal", car.mount_longitudinal, "m", None, None, "Mount point ahead of the centre of gravity (negative: behind)"),
+        ModelVariable::parameter("mount.height", car.mount_height, "m", None, None, "Mount point above the centre of gravity (negative: below)"),
+        parameter("g", car.gravity, "m/s2", "Gravitational acceleration, along -Y"),
+        ModelVariable::integer_parameter("road.class", 3, 1, 5, "ISO 8608 road class: 1 = A (very good), 2 = B, 3 = C, 4 = D, 5 = E (very poor)"),
+        ModelVariable::integer_parameter("road.seed", 1, 0, i32::MAX, "Seed of the road generator: the same seed gives the same road"),
+        parameter("road.fadeInLength", 20.0, "m", "Distance over which the road fades in from flat"),
+        parameter("speed", 20.0, "m/s", "Forward speed"),
+        ModelVariable::parameter("mount.restingFy", -DEFAULT_PAYLOAD_WEIGHT, "N", None, None, "The isolator's base.fy at rest (minus its payload weight): the mount motion is measured from the static equilibrium under it, where the run starts"),
+        ModelVariable {
+            unit: None,
+            ..ModelVariable::parameter("solver.relativeTolerance", 1e-8, "", Some(1e-14), Some(1e-2), "Relative tolerance of the adaptive Dormand-Prince 5(4) integrator")
+        },
+        ModelVariable {
+            unit: None,
+            ..ModelVariable::parameter("solver.absoluteTolerance", 1e-10, "", Some(1e-16), Some(1e-2), "Absolute tolerance (m, rad, m/s, rad/s alike)")
+        },
+        ModelVariable::parameter("solver.maxStep", 1e-3, "s", Some(1e-7), Some(1.0), "Largest internal step"),
+        ModelVariable::input("mount.fx", "N", "Horizontal load of the isolator on the body at the mount (its base.fx)"),
+        ModelVariable::input("mount.fy", "N", "Vertical load of the isolator on the body at the mount (its base.fy)"),
+        ModelVariable::input("mount.torque", "N.m", "Torque of the isolator on the body at the mount (its base.torque)"),
+        output("mount.x", "m", "Fore-aft mount displacement (the isolator's base.x)"),
+        output("mount.y", "m", "Vertical mount displacement from the static equilibrium (the isolator's base.y)"),
+        output("mount.theta", "rad", "Body pitch from the static equilibrium (the isolator's base.theta)"),
+        output("mount.vx", "m/s", "Fore-aft mount velocity (the isolator's base.vx)"),
+        output("mount.vy", "m/s", "Vertical mount velocity (the isolator's base.vy)"),
+        output("mount.omega", "rad/s", "Body pitch rate (the isolator's base.omega)"),
+        ModelVariable::output("mount.ax", "m/s2", true, "Fore-aft mount acceleration"),
+        ModelVariable::output("mount.ay", "m/s2", true, "Vertical mount acceleration"),
+        ModelVariable::output("mount.alpha", "rad/s2", true, "Body pitch acceleration"),
+        output("road.heightFront", "m", "Road height under the front tyre"),
+        output("road.heightRear", "m", "Road height under the rear tyre"),
+        output("tyre.forceFront", "N", "Front tyre force (negative: a real wheel would have lifted off)"),
+        output("tyre.forceRear", "N", "Rear tyre force"),
+        output("distance", "m", "Distance travelled by the front wheel"),
+    ]
+};
+
+/// The units the variables use: name and SI exponents `(kg, m, s, rad)`.
+pub static UNITS: [Unit; 13] = {
+    const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
+        Unit {
+            name,
+            kg,
+            m,
+            s,
+            rad,
+        }
+    }
+    [
+        unit("s", 0, 0, 1, 0),
+        unit("m", 0, 1, 0, 0),
+        unit("rad", 0, 0, 0, 1),
+        unit("kg", 1, 0, 0, 0),
+        unit("kg.m2", 1, 2, 0, 0),
+        unit("m/s", 0, 1, -1, 0),
+        unit("rad/s", 0, 0, -1, 1),
+        unit("m/s2", 0, 1, -2, 0),
+        unit("rad/s2", 0, 0, -2, 1),
+        unit("N", 1, 1, -2, 0),
+        unit("N.m", 1, 2, -2, 0),
+        unit("N/m", 1, 0, -2, 0),
+        unit("N.s/m", 1, 0, -1, 0),
+    ]
+};
+
+/// The settings that the parameter values describe.
+pub fn settings_from(values: &[f64]) -> Result<VehicleSettings, String> {
+    let v = |var: Var| values[var.index()];
+    let class = v(Var::RoadClass);
+    let class = RoadClass::ALL
+        .get((class as usize).wrapping_sub(1))
+        .filter(|_| class.fract() == 0.0)
+        .copied()
+        .ok_or_else(|| format!("road.class = {class} is not 1 (A) to 5 (E)"))?;
+    let seed = v(Var::RoadSeed);
+    if !(seed >= 0.0) || seed.fract() != 0.0 {
+        return Err(format!("road.seed = {seed} is not a non-negative integer"));
+    }
+    Ok(VehicleSettings {
+        car: HalfCarParameters {
+            body_mass: v(Var::BodyMass),
+            pitch_inertia: v(Var::BodyPitchInertia),
+            cg_to_front_axle: v(Var::CgToFrontAxle),
+            cg_to_rear_axle: v(Var::CgToRearAxle),
+            front_unsprung_mass: v(Var::FrontAxleMass),
+            rear_unsprung_mass: v(Var::RearAxleMass),
+            front_suspension_stiffness: v(Var::FrontSuspensionStiffness),
+            rear_suspension_stiffness: v(Var::RearSuspensionStiffness),
+            front_suspension_damping: v(Var::FrontSuspensionDamping),
+            rear_suspension_damping: v(Var::RearSuspensionDamping),
+            front_tyre_stiffness: v(Var::FrontTyreStiffness),
+            rear_tyre_stiffness: v(Var::RearTyreStiffness),
+            front_tyre_damping: v(Var::FrontTyreDamping),
+            rear_tyre_damping: v(Var::RearTyreDamping),
+            mount_longitudinal: v(Var::MountLongitudinal),
+            mount_height: v(Var::MountHeight),
+            gravity: v(Var::Gravity),
+        },
+        road: RoadSettings {
+            class,
+            // A validated integer in [0, 2^31): exact.
+            seed: seed as u64,
+            fade_in_length: v(Var::RoadFadeInLength),
+            ..RoadSettings::default()
+        },
+        speed: v(Var::Speed),
+        resting_load: MountLoad {
+            fx: 0.0,
+            fy: v(Var::MountRestingFy),
+            torque: 0.0,
+        },
+        relative_tolerance: v(Var::SolverRelativeTolerance),
+        absolute_tolerance: v(Var::SolverAbsoluteTolerance),
+        max_step: v(Var::SolverMaxStep),
+    })
+}
+
+fn load_from(values: &[f64]) -> MountLoad {
+    MountLoad {
+        fx: values[Var::MountFx.index()],
+        fy: values[Var::MountFy.index()],
+        torque: values[Var::MountTorque.index()],
+    }
+}
+
+/// The vehicle FMU's model: a [`Vehicle`] built from the parameters.
+#[derive(Debug, Clone)]
+pub struct VehicleModel(Vehicle);
+
+impl FmuModel for VehicleModel {
+    type State = VehicleState;
+    const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const VARIABLES: &'static [ModelVariable] = &VARIABLES;
+    const STATE_MAGIC: &'static [u8; 8] = b"VEHSTv01";
+
+    fn instantiation_token() -> &'static str {
+        static TOKEN: OnceLock<String> = OnceLock::new();
+        TOKEN.get_or_init(|| instantiation_token_of(MODEL_IDENTIFIER, &VARIABLES))
+    }
+
+    fn build(values: &[f64]) -> Result<Self, String> {
+        Vehicle::new(settings_from(values)?).map(VehicleModel)
+    }
+
+    fn start(&self, _values: &[f64], _start_time: f64) -> Result<VehicleState, String> {
+        Ok(self.0.start())
+    }
+
+    fn do_step(
+        &self,
+        state: &mut VehicleState,
+        values: &[f64],
+        time: f64,
+        end: f64,
+    ) -> Result<(), StepFailure> {
+        self.0
+            .advance(state, load_from(values), time, end)
+            .map_err(|reason| StepFailure { reason })
+    }
+
+    fn outputs(&self, state: &VehicleState, time: f64, values: &mut [f64]) {
+        let vehicle = &self.0;
+        let load = load_from(values);
+        let motion = vehicle.mount_motion(state);
+        let acceleration = vehicle.mount_acceleration(state, time, &load);
+        let wheels = vehicle.wheels(time);
+        let tyres = vehicle.tyre_forces(state, time);
+        let mut put = |var: Var, value: f64| values[var.index()] = value;
+        put(Var::Time, time);
+        put(Var::MountX, motion.x);
+        put(Var::MountY, motion.y);
+        put(Var::MountTheta, motion.theta);
+        put(Var::MountVx, motion.vx);
+        put(Var::MountVy, motion.vy);
+        put(Var::MountOmega, motion.omega);
+        put(Var::MountAx, acceleration.ax);
+        put(Var::MountAy, acceleration.ay);
+        put(Var::MountAlpha, acceleration.alpha);
+        put(Var::RoadHeightFront, wheels[0].height);
+        put(Var::RoadHeightRear, wheels[1].height);
+        put(Var::TyreForceFront, tyres.front);
+        put(Var::TyreForceRear, tyres.rear);
+        put(Var::Distance, vehicle.settings().speed * time);
+    }
+}
+
+/// One line on what the model is (the XML `description`).
+pub const MODEL_DESCRIPTION_TEXT: &str = "Pitch-plane half-car (body heave and pitch, two axles) \
+    driven at constant speed over a reproducible ISO 8608 random road (classes A-E, seeded), \
+    carrying the CoupledIsolator: mount motion out (the isolator's base inputs), the isolator's \
+    base load in (two-way coupling)";
+
+/// The documentation page's text (HTML) before its generated variable table.
+pub const DOCUMENTATION_HTML: &str = r#"
+<h2 id="model">Model</h2>
+<p>A pitch-plane half-car: body heave <code>z</code> and pitch <code>&#952;</code> at the centre
+of gravity, front and rear axle heave; linear suspension and tyre springs and dampers, gravity on
+every mass, small angles. The front tyre runs over a random road at distance
+<code>speed &#183; t</code>, the rear one a wheelbase later. The road is an ISO 8608 profile
+(displacement PSD <code>Gd(n) = Gd(n0) (n/n0)^-2</code>, <code>n0 = 0.1</code> cycles/m,
+<code>Gd(n0) = 16, 64, 256, 1024, 4096 &#215; 1e-6 m&#179;</code> for <code>road.class</code> 1-5 =
+A-E), a sum of 200 cosines over 0.011-2.83 cycles/m whose frequencies and phases come from
+<code>road.seed</code> (the same seed gives the same road on every machine), faded in from flat
+over <code>road.fadeInLength</code>. The equations are integrated with an adaptive
+Dormand-Prince 5(4) method (<code>solver.*</code>).</p>
+<h2 id="coupling">Coupling to the isolator</h2>
+<p>Axes are the isolator's: X forward (direction of travel), Y up, rotations counter-clockwise
+(nose up). The isolator stands at the mount point (<code>mount.longitudinal</code> ahead of and
+<code>mount.height</code> above the centre of gravity). Connect</p>
+<ul>
+<li><code>mount.x mount.y mount.theta mount.vx mount.vy mount.omega</code> &#8594; the
+isolator's <code>base.x base.y base.theta base.vx base.vy base.omega</code>: the mount motion
+(<code>x = -h_m &#952;</code>, <code>y = z + x_m &#952;</code>, <code>&#952;</code>) relative to
+the static equilibrium under <code>mount.restingFy</code>, where the run starts, so an isolator
+at its own static equilibrium with its base at 0 starts at rest with it;</li>
+<li>the isolator's <code>base.fx base.fy base.torque</code> &#8594; <code>mount.fx mount.fy
+mount.torque</code>: its load on the body (heave force <code>F_y</code>, pitch moment
+<code>T + x_m F_y - h_m F_x</code>), held over each communication step.</li>
+</ul>
+<p><code>mount.ax mount.ay mount.alpha</code> are the mount's accelerations (they depend on the
+load inputs directly), for comparing the body's vibration with the payload's. There are no
+enumeration variables (libcosim ignores them): the road class is an Integer.</p>
+<h2 id="example">Example (fmpy)</h2>
+<pre>from fmpy import simulate_fmu
+r = simulate_fmu('dist/fmi3/VehicleRoadInput.fmu', stop_time=10, output_interval=1e-3,
+                 start_values={'road.class': 4, 'road.seed': 7, 'speed': 15},
+                 output=['mount.y', 'mount.theta', 'mount.ay'])
+print(r['mount.ay'].std())</pre>
+<h2 id="fmi">FMI</h2>
+<p>Co-Simulation only (FMI 2.0 and 3.0), variable communication steps, FMU state get/set and
+serialization. A step the integrator cannot complete returns Discard with the FMU back at the
+step's start. Parameters are fixed: set them before the end of initialization. Log categories
+as the isolator's.</p>
+"#;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use coupled_isolator::fmi::model::ModelInstance;
+    use coupled_isolator::fmi::{Access, DiscardPolicy, FmiInstance, Status};
+
+    #[test]
+    fn var_names_the_rows_of_the_table() {
+        let names = [
+            (Var::Time, "time"),
+            (Var::BodyMass, "body.mass"),
+            (Var::MountRestingFy, "mount.restingFy"),
+            (Var::SolverMaxStep, "solver.maxStep"),
+            (Var::MountFx, "mount.fx"),
+            (Var::MountTorque, "mount.torque"),
+            (Var::MountX, "mount.x"),
+            (Var::MountOmega, "mount.omega"),
+            (Var::MountAy, "mount.ay"),
+            (Var::RoadClass, "road.class"),
+            (Var::Distance, "distance"),
+        ];
+        for (var, name) in names {
+            assert_eq!(VARIABLES[var.index()].name, name);
+        }
+        // Every parameter's start value gives the default settings.
+        let values: Vec<f64> = VARIABLES.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+        assert_eq!(settings_from(&values).unwrap(), VehicleSettings::default());
+        let mut seen = std::collections::HashSet::new();
+        for v in &VARIABLES {
+            assert!(seen.insert(v.name), "{} twice", v.name);
+            if let Some(unit) = v.unit {
+                assert!(UNITS.iter().any(|u| u.name == unit), "{unit}");
+            }
+        }
+    }
+
+    fn instance() -> ModelInstance<VehicleModel> {
+        let mut instance = ModelInstance::<VehicleModel>::new("test", None, false, false);
+        assert_eq!(instance.setup_experiment(None, 0.0, None), Status::Ok);
+        assert_eq!(instance.enter_initialization_mode(), Status::Ok);
+        instance
+    }
+
+    #[test]
+    fn the_instance_steps_the_vehicle_bit_for_bit() {
+        let mut fmu = instance();
+        assert_eq!(fmu.exit_initialization_mode(), Status::Ok);
+        let vehicle = Vehicle::new(VehicleSettings::default()).unwrap();
+        let mut state = vehicle.start();
+        let load = MountLoad {
+            fx: 1.0,
+            fy: -500.0,
+            torque: 2.0,
+        };
+        let inputs = [Var::MountFx.vr(), Var::MountFy.vr(), Var::MountTorque.vr()];
+        assert_eq!(
+            fmu.set(&inputs, Access::Real, &[load.fx, load.fy, load.torque]),
+            Status::Ok
+        );
+        // The FMU integrates from its own time (the previous step's end) to the
+        // communication point plus the step, as here.
+        let mut time = 0.0;
+        for k in 0..1500 {
+            let point = k as f64 * 1e-3;
+            let result = fmu.do_step(point, 1e-3, DiscardPolicy::RollBack);
+            assert_eq!(result.status, Status::Ok);
+            vehicle
+                .advance(&mut state, load, time, point + 1e-3)
+                .unwrap();
+            time = point + 1e-3;
+        }
+        let mut out = [0.0; 2];
+        let vrs = [Var::MountY.vr(), Var::MountAy.vr()];
+        assert_eq!(fmu.get(&vrs, Access::Real, &mut out, |v| v), Status::Ok);
+        let motion = vehicle.mount_motion(&state);
+        let acceleration = vehicle.mount_acceleration(&state, time, &load);
+        assert_eq!(out[0].to_bits(), motion.y.to_bits());
+        assert_eq!(out[1].to_bits(), acceleration.ay.to_bits());
+        assert!(motion.y.abs() > 1e-3, "the load moves the body: {motion:?}");
+    }
+
+    #[test]
+    fn bad_parameters_are_errors_with_the_reason() {
+        // Out of the declared range: refused when set.
+        let mut fmu = instance();
+        let status = fmu.set(&[Var::RoadClass.vr()], Access::Int32, &[6.0]);
+        assert_eq!(status, Status::Error);
+        // In range but unusable for the physics: refused at the end of initialization.
+        let mut fmu = instance();
+        assert_eq!(
+            fmu.set(&[Var::BodyMass.vr()], Access::Real, &[0.0]),
+            Status::Ok
+        );
+        assert_eq!(fmu.exit_initialization_mode(), Status::Error);
+        assert_eq!(
+            settings_from(&{
+                let mut values: Vec<f64> =
+                    VARIABLES.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+                values[Var::RoadClass.index()] = 0.0;
+                values
+            })
+            .unwrap_err(),
+            "road.class = 0 is not 1 (A) to 5 (E)"
+        );
+    }
+
+    #[test]
+    fn fmu_state_round_trips_through_bytes() {
+        let mut fmu = instance();
+        assert_eq!(fmu.exit_initialization_mode(), Status::Ok);
+        for k in 0..100 {
+            let t = k as f64 * 1e-2;
+            assert_eq!(
+                fmu.do_step(t, 1e-2, DiscardPolicy::RollBack).status,
+                Status::Ok
+            );
+        }
+        let saved = fmu.save_state();
+        let bytes = ModelInstance::<VehicleModel>::serialize_state(&saved).unwrap();
+        let restored = ModelInstance::<VehicleModel>::deserialize_state(&bytes).unwrap();
+        assert_eq!(*restored, *saved);
+        let read = |fmu: &mut ModelInstance<VehicleModel>| {
+            assert_eq!(
+                fmu.do_step(1.0, 0.25, DiscardPolicy::RollBack).status,
+                Status::Ok
+            );
+            let mut y = [0.0];
+            fmu.get(&[Var::MountY.vr()], Access::Real, &mut y, |v| v);
+            y[0]
+        };
+        let first = read(&mut fmu);
+        fmu.restore_state(&restored);
+        assert_eq!(read(&mut fmu).to_bits(), first.to_bits());
+        let mut corrupt = bytes.clone();
+        corrupt.truncate(corrupt.len() - 3);
+        assert!(ModelInstance::<VehicleModel>::deserialize_state(&corrupt).is_err());
+    }
+}
