@@ -6,6 +6,9 @@ cd "$root"
 echo "== formatting and lints"
 cargo fmt --all -- --check
 cargo clippy --release --quiet --workspace --all-targets -- -D warnings
+# vehicle-fmu is a workspace of its own (see its Cargo.toml).
+(cd vehicle-fmu && cargo fmt -- --check &&
+    cargo clippy --release --quiet --target-dir ../target/vehicle-fmu -- -D warnings)
 echo "== panic guard (test-only hook; runs first: the FMU build below replaces its library)"
 # The test lists the exports of target/release/libcoupled_isolator.so, so build that first.
 cargo build --release --quiet --features panic-hook -p coupled-isolator

@@ -1,7 +1,9 @@
 //! Generates the FMI 2.0 and FMI 3.0 `modelDescription.xml` files and the
 //! documentation page from the one variable table of `coupled_isolator`
 //! (`coupled_isolator::variables`), and packages them with the shared
-//! library into `.fmu` archives.
+//! library into `.fmu` archives. The same for any Co-Simulation model on the
+//! generic FMI layer, from its own table ([`generic`]): the vehicle FMU
+//! ([`vehicle_model_info`]).
 //!
 //! Everything generated here is deterministic (no dates, fixed zip
 //! timestamps), so the files committed under `modelDescription/` can be
@@ -11,6 +13,7 @@ mod documentation;
 mod fmi2;
 mod fmi3;
 mod format;
+pub mod generic;
 mod package;
 mod terminals;
 mod xml;
@@ -20,6 +23,7 @@ use std::path::{Path, PathBuf};
 pub use documentation::documentation_html;
 pub use fmi2::fmi2_model_description;
 pub use fmi3::fmi3_model_description;
+pub use generic::{package_model, ModelInfo};
 pub use package::{package, ENTRY_DOCUMENTATION, ENTRY_MODEL_DESCRIPTION};
 pub use terminals::{
     fmi3_terminals_and_icons, Terminal, TerminalMember, ENTRY_FMI2_ICON, ENTRY_FMI3_ICON,
@@ -102,6 +106,33 @@ pub fn committed_terminals_and_icons_path() -> PathBuf {
     Path::new("modelDescription")
         .join(FmiVersion::Fmi3.folder_name())
         .join("terminalsAndIcons.xml")
+}
+
+/// The vehicle FMU (`vehicle-fmu/`, model `vehicle::fmu::VehicleModel`).
+pub fn vehicle_model_info() -> ModelInfo {
+    ModelInfo::of::<vehicle::fmu::VehicleModel>(
+        vehicle::fmu::MODEL_IDENTIFIER,
+        vehicle::fmu::MODEL_DESCRIPTION_TEXT,
+        vehicle_version(),
+        &vehicle::fmu::UNITS,
+        [0.0, 10.0, 1e-3],
+        vehicle::fmu::DOCUMENTATION_HTML,
+    )
+}
+
+/// The vehicle FMU's version: its crate's (`vehicle-fmu/Cargo.toml`, read at compile time).
+pub fn vehicle_version() -> &'static str {
+    root_package_version(include_str!("../../vehicle-fmu/Cargo.toml"))
+        .expect("vehicle-fmu/Cargo.toml has a [package] version")
+}
+
+/// Where the vehicle FMU's generated `modelDescription.xml` of `version` is kept, relative to
+/// the workspace root.
+pub fn committed_vehicle_model_description_path(version: FmiVersion) -> PathBuf {
+    Path::new("vehicle-fmu")
+        .join("modelDescription")
+        .join(version.folder_name())
+        .join("modelDescription.xml")
 }
 
 /// The `coupled-isolator` crate's version. `build-fmu` only sees its own

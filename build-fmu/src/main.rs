@@ -2,7 +2,7 @@
 //! the FMI 2.0 and FMI 3.0 FMUs.
 //!
 //! ```text
-//! build-fmu [--library PATH] [--out DIR] [--write-model-descriptions]
+//! build-fmu [--library PATH] [--vehicle-library PATH] [--out DIR] [--write-model-descriptions]
 //! ```
 
 use std::fs;
@@ -11,24 +11,28 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use build_fmu::{
-    committed_model_description_path, committed_terminals_and_icons_path, fmi3_terminals_and_icons,
-    package, workspace_root, FmiVersion,
+    committed_model_description_path, committed_terminals_and_icons_path,
+    committed_vehicle_model_description_path, fmi3_terminals_and_icons, package, package_model,
+    vehicle_model_info, workspace_root, FmiVersion,
 };
 use coupled_isolator::logging::MODEL_IDENTIFIER;
 
 const USAGE: &str = "\
-usage: build-fmu [--library PATH] [--out DIR] [--write-model-descriptions]
+usage: build-fmu [--library PATH] [--vehicle-library PATH] [--out DIR] [--write-model-descriptions]
 
 Packages <out>/fmi2/CoupledIsolator.fmu and <out>/fmi3/CoupledIsolator.fmu
 with freshly generated model descriptions. With --write-model-descriptions it
 instead writes modelDescription/fmi2/modelDescription.xml,
 modelDescription/fmi3/modelDescription.xml and
-modelDescription/fmi3/terminalsAndIcons.xml in the workspace (the committed
-copies a test compares against; packaging never touches them, so that test
-still sees a stale file).
+modelDescription/fmi3/terminalsAndIcons.xml in the workspace, and the
+vehicle FMU's vehicle-fmu/modelDescription/fmi{2,3}/modelDescription.xml (the
+committed copies a test compares against; packaging never touches them, so
+that test still sees a stale file).
 
   --library PATH               the shared library to package
                                (default: <workspace>/target/release/libcoupled_isolator.so)
+  --vehicle-library PATH       also package <out>/fmi{2,3}/VehicleRoadInput.fmu with this
+                               library (vehicle-fmu's libvehicle_fmu.so)
   --out DIR                    where the FMUs go (default: <workspace>/dist)
   --write-model-descriptions   write the committed model descriptions; do not package
   -h, --help                   this text";
@@ -36,6 +40,7 @@ still sees a stale file).
 /// What the command line asks for.
 struct Options {
     library: PathBuf,
+    vehicle_library: Option<PathBuf>,
     out: PathBuf,
     model_descriptions_only: bool,
 }
@@ -47,6 +52,7 @@ fn parse_arguments(arguments: impl IntoIterator<Item = String>) -> Result<Option
             .join("target")
             .join("release")
             .join("libcoupled_isolator.so"),
+        vehicle_library: None,
         out: root.join("dist"),
         model_descriptions_only: false,
     };
@@ -55,6 +61,10 @@ fn parse_arguments(arguments: impl IntoIterator<Item = String>) -> Result<Option
         match argument.as_str() {
             "--library" => {
                 options.library = arguments.next().ok_or("--library needs a path")?.into();
+            }
+            "--vehicle-library" => {
+                let path = arguments.next().ok_or("--vehicle-library needs a path")?;
+                options.vehicle_library = Some(path.into());
             }
             "--out" => options.out = arguments.next().ok_or("--out needs a directory")?.into(),
             "--write-model-descriptions" => options.model_descriptions_only = true,
@@ -84,6 +94,16 @@ fn write_model_descriptions(root: &Path) -> Result<(), String> {
     let path = root.join(&relative);
     fs::write(&path, fmi3_terminals_and_icons()).map_err(with_path(&path, "write"))?;
     println!("wrote {}", relative.display());
+    let vehicle = vehicle_model_info();
+    for version in FmiVersion::ALL {
+        let relative = committed_vehicle_model_description_path(version);
+        let path = root.join(&relative);
+        if let Some(folder) = path.parent() {
+            fs::create_dir_all(folder).map_err(with_path(folder, "create"))?;
+        }
+        fs::write(&path, vehicle.model_description(version)).map_err(with_path(&path, "write"))?;
+        println!("wrote {}", relative.display());
+    }
     Ok(())
 }
 
@@ -105,6 +125,22 @@ fn package_fmus(options: &Options) -> Result<(), String> {
             fmu.display(),
             options.library.display()
         );
+    }
+    if let Some(library) = &options.vehicle_library {
+        if !library.is_file() {
+            return Err(format!(
+                "vehicle library {} not found: run scripts/build-fmus.sh (it builds vehicle-fmu)",
+                library.display()
+            ));
+        }
+        let vehicle = vehicle_model_info();
+        for version in FmiVersion::ALL {
+            let folder = options.out.join(version.folder_name());
+            let fmu = folder.join(format!("{}.fmu", vehicle.model_identifier));
+            package_model(&vehicle, version, library, &fmu)
+                .map_err(|error| format!("cannot package {}: {error}", fmu.display()))?;
+            println!("wrote {} (library {})", fmu.display(), library.display());
+        }
     }
     Ok(())
 }

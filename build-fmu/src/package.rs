@@ -29,6 +29,41 @@ const TEST_HOOK_PREFIX: &[u8] = b"coupled_isolator_test_";
 /// Entries use forward slashes, deflate, a fixed 1980-01-01 timestamp and
 /// fixed permissions, so the same inputs give the same bytes.
 pub fn package(version: FmiVersion, shared_library: &Path, out: &Path) -> io::Result<()> {
+    let library = read_shared_library(shared_library)?;
+    let model_description = version.model_description();
+    let documentation = documentation_html();
+    let terminals_and_icons = fmi3_terminals_and_icons();
+    let library_entry = version.shared_library_entry();
+    let mut entries: Vec<(&str, Contents)> = vec![
+        (ENTRY_MODEL_DESCRIPTION, Contents::Text(&model_description)),
+        (&library_entry, Contents::SharedLibrary),
+        (ENTRY_DOCUMENTATION, Contents::Text(&documentation)),
+    ];
+    match version {
+        FmiVersion::Fmi2 => entries.push((ENTRY_FMI2_ICON, Contents::Bytes(ICON_PNG))),
+        FmiVersion::Fmi3 => {
+            entries.push((
+                ENTRY_TERMINALS_AND_ICONS,
+                Contents::Text(&terminals_and_icons),
+            ));
+            entries.push((ENTRY_FMI3_ICON, Contents::Bytes(ICON_PNG)));
+        }
+    }
+    write_archive(&library, out, &entries)
+}
+
+/// What one archive entry holds.
+pub(crate) enum Contents<'a> {
+    /// The shared library (executable permissions).
+    SharedLibrary,
+    /// A generated text file.
+    Text(&'a str),
+    /// A binary file.
+    Bytes(&'a [u8]),
+}
+
+/// Reads a shared library, refusing one built with the `panic-hook` test feature.
+pub(crate) fn read_shared_library(shared_library: &Path) -> io::Result<Vec<u8>> {
     let library = fs::read(shared_library).map_err(|error| {
         io::Error::new(
             error.kind(),
@@ -53,6 +88,17 @@ pub fn package(version: FmiVersion, shared_library: &Path, out: &Path) -> io::Re
             ),
         ));
     }
+    Ok(library)
+}
+
+/// Writes the archive `out` with `entries` in order, `library` as the shared library.
+/// Entries use forward slashes, deflate, a fixed 1980-01-01 timestamp and
+/// fixed permissions, so the same inputs give the same bytes.
+pub(crate) fn write_archive(
+    library: &[u8],
+    out: &Path,
+    entries: &[(&str, Contents)],
+) -> io::Result<()> {
     let file = File::create(out).map_err(|error| {
         io::Error::new(
             error.kind(),
@@ -65,32 +111,14 @@ pub fn package(version: FmiVersion, shared_library: &Path, out: &Path) -> io::Re
         .last_modified_time(DateTime::DEFAULT);
     let regular = options.unix_permissions(0o644);
     let executable = options.unix_permissions(0o755);
-
-    let model_description = version.model_description();
-    let documentation = documentation_html();
-    let terminals_and_icons = fmi3_terminals_and_icons();
-    let mut entries: Vec<(&str, &[u8], SimpleFileOptions)> = vec![(
-        ENTRY_MODEL_DESCRIPTION,
-        model_description.as_bytes(),
-        regular,
-    )];
-    let library_entry = version.shared_library_entry();
-    entries.push((&library_entry, &library, executable));
-    entries.push((ENTRY_DOCUMENTATION, documentation.as_bytes(), regular));
-    match version {
-        FmiVersion::Fmi2 => entries.push((ENTRY_FMI2_ICON, ICON_PNG, regular)),
-        FmiVersion::Fmi3 => {
-            entries.push((
-                ENTRY_TERMINALS_AND_ICONS,
-                terminals_and_icons.as_bytes(),
-                regular,
-            ));
-            entries.push((ENTRY_FMI3_ICON, ICON_PNG, regular));
-        }
-    }
-    for (name, contents, options) in entries {
-        archive.start_file(name, options).map_err(zip_error)?;
-        archive.write_all(contents)?;
+    for (name, contents) in entries {
+        let (bytes, options) = match contents {
+            Contents::SharedLibrary => (library, executable),
+            Contents::Text(text) => (text.as_bytes(), regular),
+            Contents::Bytes(bytes) => (*bytes, regular),
+        };
+        archive.start_file(*name, options).map_err(zip_error)?;
+        archive.write_all(bytes)?;
     }
     archive.finish().map_err(zip_error)?.sync_all()
 }

@@ -1,0 +1,220 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRoadInput" guid="{9eb0e4d3-fc5f-8ce2-e5ac-059584418d87}" description="Pitch-plane half-car (body heave and pitch, two axles) driven at constant speed over a reproducible ISO 8608 random road (classes A-E, seeded), carrying the CoupledIsolator: mount motion out (the isolator&apos;s base inputs), the isolator&apos;s base load in (two-way coupling)" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="VehicleRoadInput" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="State transitions, initialization results and step summaries"/>
+    <Category name="logNonlinearSystems" description="Newton iterations of the static equilibrium"/>
+    <Category name="logStatusWarning" description="Messages returned with status Warning"/>
+    <Category name="logStatusDiscard" description="Messages returned with status Discard (a step that left the mechanism&apos;s range)"/>
+    <Category name="logStatusError" description="Messages returned with status Error"/>
+    <Category name="logStatusFatal" description="Messages returned with status Fatal"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.mass" valueReference="1" description="Sprung (body) mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1500"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitchInertia" valueReference="2" description="Body pitch inertia about the centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="3300"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.cgToFrontAxle" valueReference="3" description="Centre of gravity to front axle (a)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.cgToRearAxle" valueReference="4" description="Centre of gravity to rear axle (b)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="frontAxle.mass" valueReference="5" description="Front unsprung mass (wheels, axle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="rearAxle.mass" valueReference="6" description="Rear unsprung mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="90"/>
+    </ScalarVariable>
+    <ScalarVariable name="frontSuspension.stiffness" valueReference="7" description="Front suspension spring rate (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="40000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rearSuspension.stiffness" valueReference="8" description="Rear suspension spring rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="50000"/>
+    </ScalarVariable>
+    <ScalarVariable name="frontSuspension.damping" valueReference="9" description="Front damper rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="3500"/>
+    </ScalarVariable>
+    <ScalarVariable name="rearSuspension.damping" valueReference="10" description="Rear damper rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="3500"/>
+    </ScalarVariable>
+    <ScalarVariable name="frontTyre.stiffness" valueReference="11" description="Front tyre rate (both tyres)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="450000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rearTyre.stiffness" valueReference="12" description="Rear tyre rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="450000"/>
+    </ScalarVariable>
+    <ScalarVariable name="frontTyre.damping" valueReference="13" description="Front tyre damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rearTyre.damping" valueReference="14" description="Rear tyre damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.longitudinal" valueReference="15" description="Mount point ahead of the centre of gravity (negative: behind)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.height" valueReference="16" description="Mount point above the centre of gravity (negative: below)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="17" description="Gravitational acceleration, along -Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.class" valueReference="18" description="ISO 8608 road class: 1 = A (very good), 2 = B, 3 = C, 4 = D, 5 = E (very poor)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="5" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.seed" valueReference="19" description="Seed of the road generator: the same seed gives the same road" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.fadeInLength" valueReference="20" description="Distance over which the road fades in from flat" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed" valueReference="21" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.restingFy" valueReference="22" description="The isolator&apos;s base.fy at rest (minus its payload weight): the mount motion is measured from the static equilibrium under it, where the run starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="-10.653660000000002"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.relativeTolerance" valueReference="23" description="Relative tolerance of the adaptive Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.01" start="1e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.absoluteTolerance" valueReference="24" description="Absolute tolerance (m, rad, m/s, rad/s alike)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-16" max="0.01" start="1e-10"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.maxStep" valueReference="25" description="Largest internal step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-7" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.fx" valueReference="26" description="Horizontal load of the isolator on the body at the mount (its base.fx)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.fy" valueReference="27" description="Vertical load of the isolator on the body at the mount (its base.fy)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.torque" valueReference="28" description="Torque of the isolator on the body at the mount (its base.torque)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.x" valueReference="29" description="Fore-aft mount displacement (the isolator&apos;s base.x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.y" valueReference="30" description="Vertical mount displacement from the static equilibrium (the isolator&apos;s base.y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.theta" valueReference="31" description="Body pitch from the static equilibrium (the isolator&apos;s base.theta)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.vx" valueReference="32" description="Fore-aft mount velocity (the isolator&apos;s base.vx)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.vy" valueReference="33" description="Vertical mount velocity (the isolator&apos;s base.vy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.omega" valueReference="34" description="Body pitch rate (the isolator&apos;s base.omega)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.ax" valueReference="35" description="Fore-aft mount acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.ay" valueReference="36" description="Vertical mount acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.alpha" valueReference="37" description="Body pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.heightFront" valueReference="38" description="Road height under the front tyre" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.heightRear" valueReference="39" description="Road height under the rear tyre" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.forceFront" valueReference="40" description="Front tyre force (negative: a real wheel would have lifted off)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.forceRear" valueReference="41" description="Rear tyre force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="distance" valueReference="42" description="Distance travelled by the front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies="27 28 29"/>
+      <Unknown index="37" dependencies="27 28 29"/>
+      <Unknown index="38" dependencies="27 28 29"/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
