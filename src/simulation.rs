@@ -797,11 +797,12 @@ mod tests {
         }
     }
 
-    #[test]
-    fn energy_balance_holds_for_sampled_displacement_inputs_too() {
-        // Inputs given at communication points only: the base jumps where the
-        // extrapolation of a step ends off the next sample; that work counts too.
-        let isolator = Isolator::new(Parameters::default()).unwrap();
+    /// Drives the displaced start with sampled displacement inputs every 2 ms
+    /// for `steps` steps and checks after each that kinetic + potential +
+    /// dissipated - base work stays constant; returns the summed vertical
+    /// pose jumps at the communication points.
+    fn assert_sampled_input_balance(parameters: Parameters, steps: usize) -> f64 {
+        let isolator = Isolator::new(parameters).unwrap();
         let start = displaced_start(&isolator);
         let (mut simulation, _) = Simulation::start(
             isolator,
@@ -816,7 +817,7 @@ mod tests {
         let (_, initial) = total_energy(&simulation);
         let h = 2e-3;
         let mut jumps = 0.0;
-        for k in 0..1000 {
+        for k in 0..steps {
             let t = k as f64 * h;
             let inputs = BaseInputs {
                 pose: [
@@ -837,6 +838,14 @@ mod tests {
                 balance - initial
             );
         }
+        jumps
+    }
+
+    #[test]
+    fn energy_balance_holds_for_sampled_displacement_inputs_too() {
+        // Inputs given at communication points only: the base jumps where the
+        // extrapolation of a step ends off the next sample; that work counts too.
+        let jumps = assert_sampled_input_balance(Parameters::default(), 1000);
         assert!(jumps > 1e-6, "the test must contain pose jumps ({jumps})");
     }
 
@@ -902,39 +911,8 @@ mod tests {
     fn energy_balance_with_massive_rods_holds_for_sampled_inputs() {
         // Sampled inputs make the base velocity jump at communication points:
         // the rods' kinetic energy jumps with it, and the base supplies that.
-        let isolator = Isolator::new(with_rods(Parameters::default())).unwrap();
-        let start = displaced_start(&isolator);
-        let (mut simulation, _) = Simulation::start(
-            isolator,
-            settings([0.0; 3]),
-            adaptive(1e-12, 1e-14),
-            0.0,
-            BaseInputs::default(),
-            &NO_DERIVATIVES,
-            start,
-        )
-        .unwrap();
-        let (_, initial) = total_energy(&simulation);
-        let h = 2e-3;
-        for k in 0..500 {
-            let t = k as f64 * h;
-            let inputs = BaseInputs {
-                pose: [
-                    0.3e-3 * (7.0 * t).sin(),
-                    0.2e-3 * (20.0 * t).sin(),
-                    0.01 * (13.0 * t).cos(),
-                ],
-                velocity: [0.0; 3],
-            };
-            simulation.set_inputs(inputs, &NO_DERIVATIVES);
-            simulation.advance(t + h).unwrap();
-            let (_, balance) = total_energy(&simulation);
-            assert!(
-                (balance - initial).abs() <= 1e-9 * initial.abs(),
-                "step {k}: balance off by {:.3e} J",
-                balance - initial
-            );
-        }
+        let jumps = assert_sampled_input_balance(with_rods(Parameters::default()), 500);
+        assert!(jumps > 1e-6, "the test must contain pose jumps ({jumps})");
     }
 
     #[test]
