@@ -1,36 +1,107 @@
-"""Two-way coupling of the vehicle FMU and the isolator FMU with a plain fmpy master loop, in
-libcosim's exchange order, and the ride figure: the payload's RMS vertical acceleration against
-the body's at the mount.
+"""Two-way coupling of the vehicle FMU and the isolator FMU, described once as an SSP 1.0 system
+structure (`coupled_ride.ssd`) and run by two masters: a plain fmpy master loop (here) and
+libcosim (libcosimpy), and the ride figure: the payload's RMS vertical acceleration against the
+body's at the mount.
 
-Connections (what the SSP file will declare):
+The system (components, connections, parameter bindings) lives only in `coupled_ride.ssd`:
 
     vehicle.mount.{x,y,theta,vx,vy,omega}  ->  isolator.base.{x,y,theta,vx,vy,omega}
     isolator.base.{fx,fy,torque}           ->  vehicle.mount.{fx,fy,torque}
 
-Exchange order (as libcosim 0.0.6 does it, notes/vehicle-coupling.md): after initialization
-every connected input gets the other FMU's initial output; then each step of size h uses the
-outputs at the start of that step (Jacobi, zero-order hold): step both FMUs from t to t + h,
-read all outputs, set all connected inputs. The isolator derives its base velocity from the
-base displacements it receives (its default `baseVelocitySource = Automatic`), so the velocity
-connections only matter with `FromInputs`.
+`pack_ssp` zips it as `SystemStructure.ssd` with the FMUs of `dist/fmi2` (or `dist/fmi3`, for the
+fmpy loop only: libcosim imports FMI 2.0 only) under `resources/`. `fmpy_run` reads the archive
+with `fmpy.ssp.ssd.read_ssd` (which validates it against fmpy's SSP 1.0 schema), instantiates
+each component from its `source`, applies its parameter bindings and loops over the
+connections; `libcosim_run` hands the same archive to `CosimExecution.from_ssp_file`.
 
-    .venv/bin/python examples/vehicle/coupled_ride.py [--fmi 2|3] [--stop 10] [--step 1e-3]
-        [--class 3] [--seed 1] [--speed 20] [--quick]
+Exchange order of the fmpy loop (libcosim 0.0.6's, notes/vehicle-coupling.md): after
+initialization every connected input gets the other FMU's initial output; then each step of
+size h uses the outputs at the start of that step (Jacobi, zero-order hold): step all FMUs from
+t to t + h, read all connected outputs, set all connected inputs. The isolator derives its base
+velocity from the base displacements it receives (its default `baseVelocitySource = Automatic`),
+so the velocity connections only matter with `FromInputs`.
 
-Prints the RMS of the payload's (isolator `platform.ay`) and of the body's (vehicle `mount.ay`)
-vertical acceleration after the road's fade-in, and their ratio.
+    .venv/bin/python examples/vehicle/coupled_ride.py [--stop 10] [--step 1e-3] [--quick]
+        [--fmi 2|3] [--class 3] [--seed 2] [--speed 25] [--no-libcosim]
+
+`--class/--seed/--speed` rewrite the vehicle's bindings in the packed copy of the .ssd (both
+masters read that copy). Prints, for each master, the RMS of the payload's (isolator
+`platform.ay`) and of the body's (vehicle `mount.ay`) vertical acceleration after the road's
+fade-in, and their ratio.
 """
 
 import argparse
 import pathlib
 import shutil
+import tempfile
+import zipfile
 
 import numpy as np
 from fmpy import extract, instantiate_fmu, read_model_description
+from fmpy.ssp.ssd import read_ssd
+from lxml import etree
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-MOTION = ["x", "y", "theta", "vx", "vy", "omega"]
-LOAD = ["fx", "fy", "torque"]
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+SSD = HERE / "coupled_ride.ssd"
+NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+# What the example and the agreement test record each step, as (component, variable).
+RECORDED = [("isolator", "platform.ay"), ("vehicle", "mount.ay"), ("vehicle", "mount.y"),
+            ("isolator", "platform.y"), ("isolator", "base.fy")]
+FADE_IN_LENGTH = 20.0  # the vehicle FMU's road.fadeInLength default (not bound in the .ssd)
+
+
+def pack_ssp(folder, fmi="2", overrides=None):
+    """Zips coupled_ride.ssd (as SystemStructure.ssd) with the FMUs of dist/fmi{fmi} into
+    folder/CoupledRide-fmi{fmi}.ssp. `overrides` {(component, parameter): value} rewrites the
+    value of an existing parameter binding in the packed copy. Returns the archive's path."""
+    tree = etree.parse(str(SSD))
+    for (component, name), value in (overrides or {}).items():
+        found = tree.xpath(f"//ssd:Component[@name='{component}']//ssv:Parameter[@name='{name}']/*",
+                           namespaces=NS)
+        if len(found) != 1:
+            raise KeyError(f"no binding of {component}.{name} in {SSD.name}")
+        found[0].set("value", repr(value))
+    dist = ROOT / "dist" / f"fmi{fmi}"
+    ssp = pathlib.Path(folder) / f"CoupledRide-fmi{fmi}.ssp"
+    with zipfile.ZipFile(ssp, "w", zipfile.ZIP_DEFLATED) as archive:
+        archive.writestr("SystemStructure.ssd", etree.tostring(tree, xml_declaration=True,
+                                                               encoding="UTF-8"))
+        for source in tree.xpath("//ssd:Component/@source", namespaces=NS):
+            fmu = dist / pathlib.PurePosixPath(source).name
+            if not fmu.exists():
+                raise FileNotFoundError(f"{fmu} is missing: run scripts/build-fmus.sh first")
+            archive.write(fmu, source)
+    return ssp
+
+
+def parameter_value(parameter):
+    if parameter.type == "Real":
+        return float(parameter.value)
+    if parameter.type == "Integer":
+        return int(parameter.value)
+    if parameter.type == "Boolean":
+        return parameter.value in ("true", "1")
+    raise ValueError(f"{parameter.name}: {parameter.type} bindings are not supported here")
+
+
+def read_system(ssp):
+    """The archive's system as plain data: {component: (source, {parameter: value})} and the
+    connections [(start component, start connector, end component, end connector)]."""
+    system = read_ssd(str(ssp)).system  # validates against fmpy's SystemStructureDescription.xsd
+    components = {}
+    for component in system.elements:
+        values = {}
+        for binding in component.parameterBindings:
+            if binding.source is not None or binding.parameterMapping:
+                raise ValueError(f"{component.name}: only inline parameter values are supported")
+            for parameter_set in binding.parameterValues:
+                values.update({p.name: parameter_value(p) for p in parameter_set.parameters})
+        components[component.name] = (component.source, values)
+    connections = [(c.startElement, c.startConnector, c.endElement, c.endConnector)
+                   for c in system.connections]
+    return components, connections
 
 
 class Slave:
@@ -81,68 +152,139 @@ class Slave:
         shutil.rmtree(self.unzip, ignore_errors=True)
 
 
-def coupled_run(fmi="3", stop=10.0, step=1e-3, road_class=3, seed=1, speed=20.0):
-    """Runs the coupled pair; returns time, payload (platform.ay) and body (mount.ay)
-    accelerations, and the mount's vertical displacement."""
-    folder = ROOT / "dist" / f"fmi{fmi}"
-    vehicle = Slave(str(folder / "VehicleRoadInput.fmu"), "vehicle",
-                    {"road.class": road_class, "road.seed": seed, "speed": speed})
-    isolator = Slave(str(folder / "CoupledIsolator.fmu"), "isolator")
-    mount_out = [f"mount.{m}" for m in MOTION]
-    base_in = [f"base.{m}" for m in MOTION]
-    load_out = [f"base.{m}" for m in LOAD]
-    load_in = [f"mount.{m}" for m in LOAD]
+def fmpy_run(ssp, stop, step, recorded=RECORDED):
+    """The fmpy master loop over the archive's components, bindings and connections. Returns
+    {"time": ..., "component.variable": ...} sampled at the end of every step."""
+    components, connections = read_system(ssp)
+    starts = {}  # start component -> ([start connectors], [(end component, end connector)])
+    for start, start_connector, end, end_connector in connections:
+        outputs, ends = starts.setdefault(start, ([], []))
+        outputs.append(start_connector)
+        ends.append((end, end_connector))
+    slaves = {}
+    with tempfile.TemporaryDirectory() as unpacked:
+        with zipfile.ZipFile(ssp) as archive:
+            archive.extractall(unpacked)
+        try:
+            for name, (source, values) in components.items():
+                slaves[name] = Slave(str(pathlib.Path(unpacked) / source), name, values)
 
-    def exchange():
-        motion = vehicle.get(mount_out)
-        load = isolator.get(load_out)
-        isolator.set_named(base_in, motion)
-        vehicle.set_named(load_in, load)
+            def exchange():
+                values = {start: slaves[start].get(outputs) for start, (outputs, _) in starts.items()}
+                for start, (_, ends) in starts.items():
+                    for (end, end_connector), value in zip(ends, values[start]):
+                        slaves[end].set_named([end_connector], [value])
 
-    exchange()
-    n = int(round(stop / step))
-    rows = []
-    try:
-        for k in range(n):
-            time = k * step
-            vehicle.step(time, step)
-            isolator.step(time, step)
             exchange()
-            payload, = isolator.get(["platform.ay"])
-            body, mount_y = vehicle.get(["mount.ay", "mount.y"])
-            rows.append(((k + 1) * step, payload, body, mount_y))
-    finally:
-        vehicle.close()
-        isolator.close()
-    return np.array(rows)
+            # Time kept in integer nanoseconds and handed to doStep as libcosim 0.0.6 does it:
+            # the communication point is ns / 1e9 and the step size the difference of the two
+            # ends' seconds (libcosim's to_double_duration), so not always exactly 1e-3. With
+            # `time = k * step` both FMUs differ from libcosim's run in the last bit from the
+            # 9th step on, which grows to ~1e-10 N in base.fy (the solvers are adaptive).
+            step_ns = int(round(step * 1e9))
+            n = int(round(stop / step))
+            rows = []
+            for k in range(n):
+                time = k * step_ns / 1e9
+                step_size = (k + 1) * step_ns / 1e9 - time
+                for slave in slaves.values():
+                    slave.step(time, step_size)
+                # Recorded before the exchange, as libcosim's observers see them: base.fy and
+                # the accelerations feed through from the inputs, so they change when the
+                # next step's inputs are set.
+                rows.append([(k + 1) * step_ns / 1e9] + [slaves[c].get([v])[0] for c, v in recorded])
+                exchange()
+        finally:
+            for slave in slaves.values():
+                slave.close()
+    rows = np.array(rows)
+    return {"time": rows[:, 0], **{f"{c}.{v}": rows[:, i + 1] for i, (c, v) in enumerate(recorded)}}
+
+
+def libcosim_run(ssp, stop, step, recorded=RECORDED):
+    """libcosim (libcosimpy) runs the same archive at the same step (integer nanoseconds);
+    returns what fmpy_run returns. The archive must hold FMI 2.0 FMUs."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    step_ns = int(round(step * 1e9))
+    execution = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=step_ns)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    index = {c: execution.slave_index_from_instance_name(c) for c, _ in recorded}
+    references = {c: {v.name.decode(): v.reference for v in execution.slave_variables(i)}
+                  for c, i in index.items()}
+    per_component = {}  # component -> ([positions in `recorded`], [value references])
+    for position, (c, v) in enumerate(recorded):
+        positions, vrs = per_component.setdefault(c, ([], []))
+        positions.append(position)
+        vrs.append(references[c][v])
+    n = int(round(stop / step))
+    rows = np.empty((n, len(recorded) + 1))
+    for k in range(n):
+        if not execution.step(1):
+            raise RuntimeError(f"libcosim step {k} failed")
+        rows[k, 0] = execution.status().current_time / 1e9
+        for c, (positions, vrs) in per_component.items():
+            rows[k, [p + 1 for p in positions]] = observer.last_real_values(index[c], vrs)
+    return {"time": rows[:, 0], **{f"{c}.{v}": rows[:, i + 1] for i, (c, v) in enumerate(recorded)}}
 
 
 def rms(values):
     return float(np.sqrt(np.mean(np.square(values))))
 
 
+def ride_figures(run, speed):
+    """RMS of the body's (mount.ay) and the payload's (platform.ay) vertical acceleration after
+    the road's fade-in and a settling second."""
+    settled = run["time"] > FADE_IN_LENGTH / speed + 1.0
+    return rms(run["vehicle.mount.ay"][settled]), rms(run["isolator.platform.ay"][settled])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fmi", choices=["2", "3"], default="3")
+    parser.add_argument("--fmi", choices=["2", "3"], default="2",
+                        help="FMUs packed for the fmpy loop (libcosim runs FMI 2.0 only)")
     parser.add_argument("--stop", type=float, default=10.0)
     parser.add_argument("--step", type=float, default=1e-3)
-    parser.add_argument("--class", dest="road_class", type=int, default=3)
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--speed", type=float, default=20.0)
-    parser.add_argument("--quick", action="store_true", help="3 s (1 s past the fade-in at 20 m/s)")
+    parser.add_argument("--class", dest="road_class", type=int)
+    parser.add_argument("--seed", type=int)
+    parser.add_argument("--speed", type=float)
+    parser.add_argument("--quick", action="store_true", help="3 s (about 1.4 s past the fade-in)")
+    parser.add_argument("--no-libcosim", action="store_true")
     args = parser.parse_args()
     stop = 3.0 if args.quick else args.stop
-    result = coupled_run(args.fmi, stop, args.step, args.road_class, args.seed, args.speed)
-    # The road fades in over its first 20 m: measure after it (and a settling second).
-    settled = result[:, 0] > 20.0 / args.speed + 1.0
-    payload, body = rms(result[settled, 1]), rms(result[settled, 2])
-    print(f"FMI {args.fmi}.0, class {'ABCDE'[args.road_class - 1]} road (seed {args.seed}) "
-          f"at {args.speed} m/s, {stop} s at h = {args.step} s, "
-          f"RMS over t > {20.0 / args.speed + 1.0:.2f} s:")
-    print(f"  body at the mount (mount.ay):  {body:.5f} m/s^2")
-    print(f"  payload (platform.ay):         {payload:.5f} m/s^2")
-    print(f"  payload / body:                {payload / body:.4f}")
-    print(f"  mount.y range: {result[:, 3].min() * 1e3:.3f} .. {result[:, 3].max() * 1e3:.3f} mm")
+    overrides = {("vehicle", name): value for name, value in
+                 [("road.class", args.road_class), ("road.seed", args.seed), ("speed", args.speed)]
+                 if value is not None}
+    with tempfile.TemporaryDirectory() as folder:
+        ssp = pack_ssp(folder, args.fmi, overrides)
+        components, _ = read_system(ssp)
+        case = components["vehicle"][1]
+        speed = case["speed"]
+        runs = {f"fmpy loop (FMI {args.fmi}.0)": fmpy_run(ssp, stop, args.step)}
+        if not args.no_libcosim:
+            libcosim_ssp = ssp if args.fmi == "2" else pack_ssp(folder, "2", overrides)
+            try:
+                runs["libcosim (FMI 2.0)"] = libcosim_run(libcosim_ssp, stop, args.step)
+            except ImportError:
+                print("libcosimpy is not installed: libcosim run skipped")
+    print(f"{SSD.name}: class {'ABCDE'[case['road.class'] - 1]} road (seed {case['road.seed']}) "
+          f"at {speed} m/s, {stop} s at h = {args.step} s, "
+          f"RMS over t > {FADE_IN_LENGTH / speed + 1.0:.2f} s:")
+    for master, run in runs.items():
+        body, payload = ride_figures(run, speed)
+        print(f"  {master}:")
+        print(f"    body at the mount (mount.ay):  {body:.5f} m/s^2")
+        print(f"    payload (platform.ay):         {payload:.5f} m/s^2")
+        print(f"    payload / body:                {payload / body:.4f}")
+    if len(runs) == 2:
+        first, second = runs.values()
+        for name in ("isolator.platform.ay", "isolator.platform.y", "isolator.base.fy"):
+            difference = np.max(np.abs(first[name] - second[name])) / rms(first[name])
+            print(f"  max |fmpy - libcosim| / RMS of {name}: {difference:.2e}")
 
 
 if __name__ == "__main__":

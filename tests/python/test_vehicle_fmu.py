@@ -103,16 +103,19 @@ def test_a_bad_parameter_is_an_error_with_a_message(version, name, value, words)
     assert any(words in message for message in messages), messages
 
 
-def test_coupled_master_loop_runs_both_ways_and_fmi_versions_agree():
-    """examples/vehicle/coupled_ride.py: vehicle and isolator coupled two-way for 2.5 s (0.5 s
-    past the fade-in) without a Discard, the same figures through FMI 2.0 and 3.0."""
+def test_coupled_master_loop_runs_both_ways_and_fmi_versions_agree(tmp_path):
+    """examples/vehicle/coupled_ride.py: the fmpy master loop over coupled_ride.ssd couples
+    vehicle and isolator two-way for 2.5 s (1.7 s past the fade-in at 25 m/s) without a
+    Discard, the same figures through FMI 2.0 and 3.0."""
     import sys
     sys.path.insert(0, str(ROOT / "examples" / "vehicle"))
-    from coupled_ride import coupled_run, rms
+    from coupled_ride import fmpy_run, pack_ssp, rms
 
-    runs = {fmi: coupled_run(fmi, stop=2.5, step=1e-3) for fmi in ("2", "3")}
-    assert runs["2"].shape == (2500, 4)
-    np.testing.assert_allclose(runs["3"], runs["2"], rtol=0, atol=1e-12)
-    settled = runs["3"][:, 0] > 2.0
-    payload, body = rms(runs["3"][settled, 1]), rms(runs["3"][settled, 2])
+    runs = {fmi: fmpy_run(pack_ssp(tmp_path, fmi), stop=2.5, step=1e-3) for fmi in ("2", "3")}
+    assert runs["2"]["time"].shape == (2500,)
+    for name in runs["2"]:
+        np.testing.assert_allclose(runs["3"][name], runs["2"][name], rtol=0, atol=1e-12)
+    settled = runs["3"]["time"] > 2.0
+    payload = rms(runs["3"]["isolator.platform.ay"][settled])
+    body = rms(runs["3"]["vehicle.mount.ay"][settled])
     assert np.isfinite(payload) and 0.1 < body < 10.0, (payload, body)
