@@ -1,0 +1,93 @@
+"""The coupled vehicle + isolator system, described once in examples/vehicle/coupled_ride.ssd
+(SSP 1.0), run by two independent masters from the same .ssp archive: the fmpy master loop of
+examples/vehicle/coupled_ride.py (which reads its components, bindings and connections from the
+archive) and libcosim (libcosimpy, FMI 2.0 FMUs). Both use the same exchange order (Jacobi,
+outputs at the start of each step) and the same communication times, so they must agree far
+better than the co-simulation step error, which is measured by halving the step."""
+
+import sys
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.ssp.ssd import read_ssd
+from lxml import etree
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "examples" / "vehicle"))
+import coupled_ride  # noqa: E402
+
+SCHEMA = pytest.importorskip("fmpy.ssp").__path__[0] + "/schema/SystemStructureDescription.xsd"
+STOP = 3.0  # s: class C road, 25 m/s, so 2.2 s past the 20 m fade-in
+STEP = 1e-3
+COMPARED = ["isolator.platform.ay", "isolator.platform.y", "isolator.base.fy"]
+MOTION = ["x", "y", "theta", "vx", "vy", "omega"]
+LOAD = ["fx", "fy", "torque"]
+
+
+@pytest.fixture(scope="module")
+def ssp(tmp_path_factory):
+    return coupled_ride.pack_ssp(tmp_path_factory.mktemp("ssp"), "2")
+
+
+@pytest.fixture(scope="module")
+def fmpy_runs(ssp):
+    return {step: coupled_ride.fmpy_run(ssp, STOP, step) for step in (STEP, STEP / 2)}
+
+
+def variation_rms(values):
+    """RMS about the first sample: platform.y and base.fy carry a static part (position, the
+    payload's weight) that would make any relative difference look small."""
+    return coupled_ride.rms(values - values[0])
+
+
+def test_the_ssd_is_valid_ssp_1_0_and_describes_the_coupled_case(ssp):
+    schema = etree.XMLSchema(file=SCHEMA)
+    document = etree.parse(str(coupled_ride.SSD))
+    assert schema.validate(document), schema.error_log
+    read_ssd(str(ssp), validate=True)  # the packed copy, as both masters read it
+    components, connections = coupled_ride.read_system(ssp)
+    assert {name: source for name, (source, _) in components.items()} == {
+        "vehicle": "resources/VehicleRoadInput.fmu", "isolator": "resources/CoupledIsolator.fmu"}
+    assert sorted(connections) == sorted(
+        [("vehicle", f"mount.{m}", "isolator", f"base.{m}") for m in MOTION]
+        + [("isolator", f"base.{m}", "vehicle", f"mount.{m}") for m in LOAD])
+    vehicle, isolator = components["vehicle"][1], components["isolator"][1]
+    assert vehicle["road.class"] == 3  # class C
+    # The vehicle rests at its static equilibrium under the isolator's weight.
+    assert vehicle["mount.restingFy"] == pytest.approx(-isolator["m"] * isolator["g"], rel=1e-15)
+    # Seed and speed differ from the FMU's defaults, so a master that ignored the bindings
+    # could not agree with one that applied them.
+    defaults = {v.name: v.start for v in read_model_description(
+        str(ROOT / "dist" / "fmi2" / "VehicleRoadInput.fmu")).modelVariables}
+    assert int(defaults["road.seed"]) != vehicle["road.seed"]
+    assert float(defaults["speed"]) != vehicle["speed"]
+
+
+def test_fmpy_loop_and_libcosim_agree_far_better_than_the_step_error(ssp, fmpy_runs):
+    pytest.importorskip("libcosimpy.CosimExecution",
+                        reason="libcosimpy (libcosim's Python binding) is not installed")
+    fmpy_run = fmpy_runs[STEP]
+    libcosim_run = coupled_ride.libcosim_run(ssp, STOP, STEP)
+    halved = fmpy_runs[STEP / 2]
+    vehicle = coupled_ride.read_system(ssp)[0]["vehicle"][1]
+    assert len(fmpy_run["time"]) == len(libcosim_run["time"]) == round(STOP / STEP)
+    np.testing.assert_array_equal(halved["time"][1::2], fmpy_run["time"])
+    # The isolator starts with its weight on the mount, as the vehicle's binding says.
+    assert abs(fmpy_run["isolator.base.fy"][0] - vehicle["mount.restingFy"]) < 1e-9
+    for name in COMPARED:
+        scale = variation_rms(fmpy_run[name])
+        assert scale > 0, name
+        master_difference = np.max(np.abs(fmpy_run[name] - libcosim_run[name])) / scale
+        step_error = np.max(np.abs(fmpy_run[name] - halved[name][1::2])) / scale
+        print(f"{name}: masters {master_difference:.1e}, step error (1 ms vs 0.5 ms) "
+              f"{step_error:.1e} of the RMS variation {scale:.3g}")
+        # Measured 2026-12-12: the two masters agree bit for bit (same exchange order, same
+        # doStep times and sizes); the step error is 1e-4 to 1e-2 of the RMS.
+        assert master_difference <= 1e-12, name
+        assert step_error > 1e-6, name
+        assert step_error < 0.05, name
+    body, payload = coupled_ride.ride_figures(libcosim_run, vehicle["speed"])
+    assert (body, payload) == coupled_ride.ride_figures(fmpy_run, vehicle["speed"])
+    assert 0.1 < body < 10.0 and 0.1 < payload < 10.0, (body, payload)
