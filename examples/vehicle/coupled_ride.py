@@ -22,7 +22,7 @@ velocity from the base displacements it receives (its default `baseVelocitySourc
 so the velocity connections only matter with `FromInputs`.
 
     .venv/bin/python examples/vehicle/coupled_ride.py [--stop 10] [--step 1e-3] [--quick]
-        [--fmi 2|3] [--class 3] [--seed 2] [--speed 25] [--no-libcosim]
+        [--fmi 2|3] [--class 3] [--seed 2] [--speed 15] [--no-libcosim]
 
 `--class/--seed/--speed` rewrite the vehicle's bindings in the packed copy of the .ssd (both
 masters read that copy). Prints, for each master, the RMS of the payload's (isolator
@@ -236,6 +236,12 @@ def rms(values):
     return float(np.sqrt(np.mean(np.square(values))))
 
 
+def variation_rms(values):
+    """RMS about the first sample: platform.y and base.fy carry a static part (position, the
+    payload's weight) that would make any relative difference look small."""
+    return rms(values - values[0])
+
+
 def ride_figures(run, speed):
     """RMS of the body's (mount.ay) and the payload's (platform.ay) vertical acceleration after
     the road's fade-in and a settling second."""
@@ -252,7 +258,7 @@ def main():
     parser.add_argument("--class", dest="road_class", type=int)
     parser.add_argument("--seed", type=int)
     parser.add_argument("--speed", type=float)
-    parser.add_argument("--quick", action="store_true", help="3 s (about 1.4 s past the fade-in)")
+    parser.add_argument("--quick", action="store_true", help="3 s (1.7 s past the fade-in at 15 m/s)")
     parser.add_argument("--no-libcosim", action="store_true")
     args = parser.parse_args()
     stop = 3.0 if args.quick else args.stop
@@ -283,8 +289,8 @@ def main():
     if len(runs) == 2:
         first, second = runs.values()
         for name in ("isolator.platform.ay", "isolator.platform.y", "isolator.base.fy"):
-            difference = np.max(np.abs(first[name] - second[name])) / rms(first[name])
-            print(f"  max |fmpy - libcosim| / RMS of {name}: {difference:.2e}")
+            difference = np.max(np.abs(first[name] - second[name])) / variation_rms(first[name])
+            print(f"  max |fmpy - libcosim| / RMS variation of {name}: {difference:.2e}")
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ sys.path.insert(0, str(ROOT / "examples" / "vehicle"))
 import coupled_ride  # noqa: E402
 
 SCHEMA = pytest.importorskip("fmpy.ssp").__path__[0] + "/schema/SystemStructureDescription.xsd"
-STOP = 3.0  # s: class C road, 25 m/s, so 2.2 s past the 20 m fade-in
+STOP = 3.0  # s: class C road, 15 m/s, so 1.7 s past the 20 m fade-in
 STEP = 1e-3
 COMPARED = ["isolator.platform.ay", "isolator.platform.y", "isolator.base.fy"]
 MOTION = ["x", "y", "theta", "vx", "vy", "omega"]
@@ -34,12 +34,6 @@ def ssp(tmp_path_factory):
 @pytest.fixture(scope="module")
 def fmpy_runs(ssp):
     return {step: coupled_ride.fmpy_run(ssp, STOP, step) for step in (STEP, STEP / 2)}
-
-
-def variation_rms(values):
-    """RMS about the first sample: platform.y and base.fy carry a static part (position, the
-    payload's weight) that would make any relative difference look small."""
-    return coupled_ride.rms(values - values[0])
 
 
 def test_the_ssd_is_valid_ssp_1_0_and_describes_the_coupled_case(ssp):
@@ -77,7 +71,7 @@ def test_fmpy_loop_and_libcosim_agree_far_better_than_the_step_error(ssp, fmpy_r
     # The isolator starts with its weight on the mount, as the vehicle's binding says.
     assert abs(fmpy_run["isolator.base.fy"][0] - vehicle["mount.restingFy"]) < 1e-9
     for name in COMPARED:
-        scale = variation_rms(fmpy_run[name])
+        scale = coupled_ride.variation_rms(fmpy_run[name])
         assert scale > 0, name
         master_difference = np.max(np.abs(fmpy_run[name] - libcosim_run[name])) / scale
         step_error = np.max(np.abs(fmpy_run[name] - halved[name][1::2])) / scale

@@ -105,7 +105,7 @@ def test_a_bad_parameter_is_an_error_with_a_message(version, name, value, words)
 
 def test_coupled_master_loop_runs_both_ways_and_fmi_versions_agree(tmp_path):
     """examples/vehicle/coupled_ride.py: the fmpy master loop over coupled_ride.ssd couples
-    vehicle and isolator two-way for 2.5 s (1.7 s past the fade-in at 25 m/s) without a
+    vehicle and isolator two-way for 2.5 s (1.2 s past the fade-in at 15 m/s) without a
     Discard, the same figures through FMI 2.0 and 3.0."""
     import sys
     sys.path.insert(0, str(ROOT / "examples" / "vehicle"))
