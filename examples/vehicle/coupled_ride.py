@@ -31,8 +31,11 @@ fade-in, and their ratio.
 """
 
 import argparse
+import json
 import pathlib
 import shutil
+import subprocess
+import sys
 import tempfile
 import zipfile
 
@@ -42,7 +45,7 @@ from fmpy.ssp.ssd import read_ssd
 from lxml import etree
 
 HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
+ROOT = HERE.parents[1] if len(HERE.parents) > 1 else HERE  # a Dask worker imports an uploaded copy
 SSD = HERE / "coupled_ride.ssd"
 NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
       "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
@@ -52,24 +55,53 @@ RECORDED = [("isolator", "platform.ay"), ("vehicle", "mount.ay"), ("vehicle", "m
 FADE_IN_LENGTH = 20.0  # the vehicle FMU's road.fadeInLength default (not bound in the .ssd)
 
 
-def pack_ssp(folder, fmi="2", overrides=None):
+def _bind(tree, component, name, value):
+    """Sets the value of component's binding of `name` in the .ssd tree, or adds the binding to
+    the component's (first) parameter set when it has none: Real, Integer or Boolean by the
+    Python type of `value`."""
+    found = tree.xpath(f"//ssd:Component[@name='{component}']//ssv:Parameter[@name='{name}']/*",
+                       namespaces=NS)
+    if len(found) > 1:
+        raise KeyError(f"{component}.{name} is bound {len(found)} times in the .ssd")
+    if found:
+        found[0].set("value", _ssv_value(value))
+        return
+    parameters = tree.xpath(f"//ssd:Component[@name='{component}']//ssv:ParameterSet/ssv:Parameters",
+                            namespaces=NS)
+    if not parameters:
+        raise KeyError(f"no component {component} with a parameter set in the .ssd")
+    kind = "Boolean" if isinstance(value, bool) else "Integer" if isinstance(value, int) else "Real"
+    parameter = etree.SubElement(parameters[0], f"{{{NS['ssv']}}}Parameter", name=name)
+    etree.SubElement(parameter, f"{{{NS['ssv']}}}{kind}", value=_ssv_value(value))
+
+
+def _ssv_value(value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(int(value)) if isinstance(value, int) else repr(float(value))
+
+
+def pack_ssp(folder, fmi="2", overrides=None, ssd_text=None, fmus=None):
     """Zips coupled_ride.ssd (as SystemStructure.ssd) with the FMUs of dist/fmi{fmi} into
-    folder/CoupledRide-fmi{fmi}.ssp. `overrides` {(component, parameter): value} rewrites the
-    value of an existing parameter binding in the packed copy. Returns the archive's path."""
-    tree = etree.parse(str(SSD))
+    folder/CoupledRide-fmi{fmi}.ssp. `overrides` {(component, parameter): value} rewrites a
+    parameter binding in the packed copy, or adds one. `ssd_text` and `fmus` ({file name: bytes})
+    replace the files of this repository (a Dask worker on another machine gets them from the
+    client). Returns the archive's path."""
+    tree = etree.fromstring(ssd_text.encode() if isinstance(ssd_text, str) else ssd_text).getroottree() \
+        if ssd_text is not None else etree.parse(str(SSD))
     for (component, name), value in (overrides or {}).items():
-        found = tree.xpath(f"//ssd:Component[@name='{component}']//ssv:Parameter[@name='{name}']/*",
-                           namespaces=NS)
-        if len(found) != 1:
-            raise KeyError(f"no binding of {component}.{name} in {SSD.name}")
-        found[0].set("value", repr(value))
+        _bind(tree, component, name, value)
     dist = ROOT / "dist" / f"fmi{fmi}"
     ssp = pathlib.Path(folder) / f"CoupledRide-fmi{fmi}.ssp"
     with zipfile.ZipFile(ssp, "w", zipfile.ZIP_DEFLATED) as archive:
         archive.writestr("SystemStructure.ssd", etree.tostring(tree, xml_declaration=True,
                                                                encoding="UTF-8"))
         for source in tree.xpath("//ssd:Component/@source", namespaces=NS):
-            fmu = dist / pathlib.PurePosixPath(source).name
+            name = pathlib.PurePosixPath(source).name
+            if fmus is not None:
+                archive.writestr(source, fmus[name])
+                continue
+            fmu = dist / name
             if not fmu.exists():
                 raise FileNotFoundError(f"{fmu} is missing: run scripts/build-fmus.sh first")
             archive.write(fmu, source)
@@ -104,6 +136,16 @@ def read_system(ssp):
     return components, connections
 
 
+class FmuFailed(Exception):
+    """An FMU refused its parameters (exitInitializationMode: time 0) or a step (Discard, Error):
+    which component, when, and the FMU's own messages (or fmpy's / libcosim's error)."""
+
+    def __init__(self, name, time, error, messages=()):
+        self.name, self.time, self.messages = name, time, list(messages)
+        detail = "; ".join(self.messages) or f"{type(error).__name__}: {error}"
+        super().__init__(f"{name} failed at t = {time:g} s: {detail}")
+
+
 class Slave:
     """One FMU instance with the same get/set/step calls for FMI 2.0 and 3.0."""
 
@@ -114,15 +156,28 @@ class Slave:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
         self.name = name
-        self.fmu = instantiate_fmu(self.unzip, self.md, fmi_type="CoSimulation")
-        if self.fmi2:
-            self.fmu.setupExperiment(startTime=0.0)
-            self.fmu.enterInitializationMode()
-        else:
-            self.fmu.enterInitializationMode(startTime=0.0)
-        for name_, value in (start_values or {}).items():
-            self.set_any(name_, value)
-        self.fmu.exitInitializationMode()
+        self.messages = []  # the FMU's Discard and Error messages, for FmuFailed
+
+        def logger(*args):  # fmpy's logger arguments differ between FMI versions: status third from last
+            if args[-3] >= 2:
+                self.messages.append(args[-1].decode() if isinstance(args[-1], bytes) else str(args[-1]))
+
+        self._logger = logger  # kept alive: fmpy hands a ctypes callback to the FMU
+        # debug_logging: an FMI 3.0 FMU with loggingOn = false must not log, not even its errors.
+        self.fmu = instantiate_fmu(self.unzip, self.md, fmi_type="CoSimulation", debug_logging=True,
+                                   logger=logger)
+        try:
+            if self.fmi2:
+                self.fmu.setupExperiment(startTime=0.0)
+                self.fmu.enterInitializationMode()
+            else:
+                self.fmu.enterInitializationMode(startTime=0.0)
+            for name_, value in (start_values or {}).items():
+                self.set_any(name_, value)
+            self.fmu.exitInitializationMode()
+        except Exception as error:
+            self.close(terminate=False)
+            raise FmuFailed(self.name, 0.0, error, self.messages) from None
 
     def set_any(self, name, value):
         vr, kind = [self.vr[name]], self.types[name]
@@ -144,10 +199,17 @@ class Slave:
         self.set([self.vr[n] for n in names], list(values))
 
     def step(self, time, step):
-        self.fmu.doStep(currentCommunicationPoint=time, communicationStepSize=step)
+        try:
+            self.fmu.doStep(currentCommunicationPoint=time, communicationStepSize=step)
+        except Exception as error:  # fmpy raises on Discard and Error: the FMU said why in its log
+            raise FmuFailed(self.name, time, error, self.messages) from None
 
-    def close(self):
-        self.fmu.terminate()
+    def close(self, terminate=True):
+        if terminate:
+            try:
+                self.fmu.terminate()
+            except Exception:  # an FMU in its Error state refuses terminate; freeInstance still frees it
+                pass
         self.fmu.freeInstance()
         shutil.rmtree(self.unzip, ignore_errors=True)
 
@@ -225,11 +287,46 @@ def libcosim_run(ssp, stop, step, recorded=RECORDED):
     rows = np.empty((n, len(recorded) + 1))
     for k in range(n):
         if not execution.step(1):
-            raise RuntimeError(f"libcosim step {k} failed")
+            # libcosim initializes the FMUs in its first step, so a refused parameter shows here
+            # at t = 0; its C API does not say which FMU failed (its log, on stderr, does).
+            raise FmuFailed("libcosim", k * step_ns / 1e9, RuntimeError(
+                f"step {k} failed: an FMU refused its parameters or the step (see libcosim's log)"))
         rows[k, 0] = execution.status().current_time / 1e9
         for c, (positions, vrs) in per_component.items():
             rows[k, [p + 1 for p in positions]] = observer.last_real_values(index[c], vrs)
     return {"time": rows[:, 0], **{f"{c}.{v}": rows[:, i + 1] for i, (c, v) in enumerate(recorded)}}
+
+
+def libcosim_run_isolated(ssp, stop, step, recorded=RECORDED):
+    """libcosim_run in a child process. libcosim 0.0.6 aborts its whole process (an uncaught
+    `cosim::error`, std::terminate) when an FMU returns Error during its initialization, as the
+    isolator does for a payload its legs cannot carry; in a child that is a FmuFailed at t = 0
+    with the FMU's message (from libcosim's log), not a dead Dask worker."""
+    with tempfile.TemporaryDirectory() as folder:
+        result = pathlib.Path(folder) / "run.npz"
+        child = subprocess.run([sys.executable, __file__, "--libcosim-child", str(ssp), repr(stop), repr(step),
+                                str(result), json.dumps(recorded)], capture_output=True, text=True)
+        if child.returncode == 0:
+            with np.load(result) as data:
+                return {name: data[name] for name in data.files}
+        messages = [line.split("Model error: ", 1)[1] for line in child.stderr.splitlines()
+                    if "Model error: " in line]
+        failed = [line for line in child.stdout.splitlines() if line.startswith("failed at ")]
+        if failed:  # a step refused after initialization: the child reported when and exited
+            raise FmuFailed("libcosim", float(failed[-1].split()[2]), RuntimeError(
+                "an FMU refused the step (Discard or Error); libcosim's API does not say which or why"), messages)
+        if messages:
+            raise FmuFailed("libcosim", 0.0, RuntimeError("initialization failed"), messages)
+        raise RuntimeError(f"libcosim child exited with {child.returncode}: {child.stderr[-2000:]}")
+
+
+def _libcosim_child(ssp, stop, step, result, recorded):
+    try:
+        run = libcosim_run(ssp, float(stop), float(step), [tuple(r) for r in json.loads(recorded)])
+    except FmuFailed as failure:
+        print(f"failed at {failure.time!r} s", flush=True)
+        sys.exit(3)
+    np.savez(result, **run)
 
 
 def rms(values):
@@ -247,6 +344,45 @@ def ride_figures(run, speed):
     the road's fade-in and a settling second."""
     settled = run["time"] > FADE_IN_LENGTH / speed + 1.0
     return rms(run["vehicle.mount.ay"][settled]), rms(run["isolator.platform.ay"][settled])
+
+
+def run_case(overrides=None, fmi="2", master="fmpy", stop=10.0, step=1e-3, settle=1.0, ssd_text=None,
+             fmus=None):
+    """One coupled run of the .ssd with `overrides` {(component, parameter): value} on top of its
+    bindings (see pack_ssp), by `master` ("fmpy": the loop above, FMI `fmi`; "libcosim": FMI 2.0),
+    reduced to its ride numbers over t > fade-in + `settle` s: the RMS vertical acceleration of the
+    payload (platform.ay) and of the body at the mount (mount.ay), their ratio, the isolator's
+    deflection.y at the start (its static equilibrium) and its largest excursion from there over
+    the whole run. Raises FmuFailed when an FMU refuses the case or a step."""
+    recorded = RECORDED + [("isolator", "deflection.y")]
+    with tempfile.TemporaryDirectory() as folder:
+        ssp = pack_ssp(folder, fmi, overrides, ssd_text, fmus)
+        speed = read_system(ssp)[0]["vehicle"][1]["speed"]
+        window_start = FADE_IN_LENGTH / speed + settle
+        if stop <= window_start:
+            raise ValueError(f"stop = {stop} s leaves no time after the fade-in and settling ({window_start:g} s)")
+        if master == "fmpy":
+            run = fmpy_run(ssp, stop, step, recorded)
+        elif master == "libcosim":
+            if fmi != "2":
+                raise ValueError("libcosim imports FMI 2.0 FMUs only")
+            run = libcosim_run_isolated(ssp, stop, step, recorded)
+        else:
+            raise ValueError(f"unknown master {master!r}")
+    settled = run["time"] > window_start
+    payload, body = rms(run["isolator.platform.ay"][settled]), rms(run["vehicle.mount.ay"][settled])
+    deflection = run["isolator.deflection.y"]
+    # The first sample is at t = h: the static deflection is the one at rest before the road,
+    # which the fade-in keeps (it starts at zero height and slope).
+    static_deflection = float(deflection[0])
+    return {
+        "payload_rms": payload,
+        "body_rms": body,
+        "ratio": payload / body,
+        "static_deflection": static_deflection,
+        "peak_deflection": float(np.max(np.abs(deflection - static_deflection))),
+        "window_start": window_start,
+    }
 
 
 def main():
@@ -294,4 +430,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:2] == ["--libcosim-child"]:
+        _libcosim_child(*sys.argv[2:])
+    else:
+        main()
