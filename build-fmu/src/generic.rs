@@ -18,6 +18,7 @@ use crate::format::{
 use crate::package::{
     read_shared_library, write_archive, Contents, ENTRY_DOCUMENTATION, ENTRY_MODEL_DESCRIPTION,
 };
+use crate::terminals::{ENTRY_FMI2_ICON, ENTRY_FMI3_ICON, ENTRY_TERMINALS_AND_ICONS};
 use crate::xml::{
     document, element_with_children, empty_element, log_categories, Attributes, XmlWriter,
 };
@@ -45,6 +46,11 @@ pub struct ModelInfo {
     /// The documentation page's text after the title (HTML, trusted: written by the model's
     /// authors), before the generated variable table.
     pub documentation_html: &'static str,
+    /// The FMI 3.0 `terminalsAndIcons/terminalsAndIcons.xml` generator, if the model has
+    /// terminals.
+    pub terminals_and_icons: Option<fn() -> String>,
+    /// The icon (PNG), if any: `model.png` in FMI 2.0, `terminalsAndIcons/icon.png` in FMI 3.0.
+    pub icon_png: Option<&'static [u8]>,
 }
 
 impl ModelInfo {
@@ -68,6 +74,21 @@ impl ModelInfo {
             units,
             default_experiment,
             documentation_html,
+            terminals_and_icons: None,
+            icon_png: None,
+        }
+    }
+
+    /// The same with FMI 3.0 terminals (`terminals_and_icons` writes the file) and an icon.
+    pub fn with_terminals_and_icons(
+        self,
+        terminals_and_icons: fn() -> String,
+        icon_png: &'static [u8],
+    ) -> Self {
+        ModelInfo {
+            terminals_and_icons: Some(terminals_and_icons),
+            icon_png: Some(icon_png),
+            ..self
         }
     }
 
@@ -385,8 +406,10 @@ pub fn documentation_page(info: &ModelInfo) -> String {
 }
 
 /// Writes the FMU of `info` for `version` to `out`, with `shared_library` as
-/// `binaries/<platform>/<modelIdentifier>.so`, the model description and the documentation
-/// (same archive conventions as the isolator's: deterministic bytes).
+/// `binaries/<platform>/<modelIdentifier>.so`, the model description, the documentation and,
+/// where the model has them, the icon and the terminals at the places the isolator's archives use
+/// (FMI 2.0: `model.png` at the root; FMI 3.0: `terminalsAndIcons/terminalsAndIcons.xml` and
+/// `terminalsAndIcons/icon.png`; same archive conventions: deterministic bytes).
 pub fn package_model(
     info: &ModelInfo,
     version: FmiVersion,
@@ -397,13 +420,26 @@ pub fn package_model(
     let model_description = info.model_description(version);
     let documentation = documentation_page(info);
     let library_entry = info.shared_library_entry(version);
-    write_archive(
-        &library,
-        out,
-        &[
-            (ENTRY_MODEL_DESCRIPTION, Contents::Text(&model_description)),
-            (&library_entry, Contents::SharedLibrary),
-            (ENTRY_DOCUMENTATION, Contents::Text(&documentation)),
-        ],
-    )
+    let terminals_and_icons = info.terminals_and_icons.map(|generate| generate());
+    let mut entries: Vec<(&str, Contents)> = vec![
+        (ENTRY_MODEL_DESCRIPTION, Contents::Text(&model_description)),
+        (&library_entry, Contents::SharedLibrary),
+        (ENTRY_DOCUMENTATION, Contents::Text(&documentation)),
+    ];
+    match version {
+        FmiVersion::Fmi2 => {
+            if let Some(icon) = info.icon_png {
+                entries.push((ENTRY_FMI2_ICON, Contents::Bytes(icon)));
+            }
+        }
+        FmiVersion::Fmi3 => {
+            if let Some(text) = &terminals_and_icons {
+                entries.push((ENTRY_TERMINALS_AND_ICONS, Contents::Text(text)));
+            }
+            if let Some(icon) = info.icon_png {
+                entries.push((ENTRY_FMI3_ICON, Contents::Bytes(icon)));
+            }
+        }
+    }
+    write_archive(&library, out, &entries)
 }

@@ -26,8 +26,9 @@ pub use fmi3::fmi3_model_description;
 pub use generic::{package_model, ModelInfo};
 pub use package::{package, ENTRY_DOCUMENTATION, ENTRY_MODEL_DESCRIPTION};
 pub use terminals::{
-    fmi3_terminals_and_icons, Terminal, TerminalMember, ENTRY_FMI2_ICON, ENTRY_FMI3_ICON,
-    ENTRY_TERMINALS_AND_ICONS, ICON_PNG, TERMINALS, VARIABLE_KIND,
+    fmi3_terminals_and_icons, vehicle_terminals_and_icons, TableVariable, Terminal, TerminalMember,
+    ENTRY_FMI2_ICON, ENTRY_FMI3_ICON, ENTRY_TERMINALS_AND_ICONS, ICON_PNG, PLANAR_FLANGE_WITH_LOAD,
+    TERMINALS, VARIABLE_KIND, VEHICLE_ICON_PNG, VEHICLE_TERMINALS,
 };
 
 /// One line on what the model is, for the XML `description` attribute.
@@ -118,6 +119,7 @@ pub fn vehicle_model_info() -> ModelInfo {
         [0.0, 10.0, 1e-3],
         vehicle::fmu::DOCUMENTATION_HTML,
     )
+    .with_terminals_and_icons(vehicle_terminals_and_icons, VEHICLE_ICON_PNG)
 }
 
 /// The vehicle FMU's version: its crate's (`vehicle-fmu/Cargo.toml`, read at compile time).
@@ -133,6 +135,15 @@ pub fn committed_vehicle_model_description_path(version: FmiVersion) -> PathBuf 
         .join("modelDescription")
         .join(version.folder_name())
         .join("modelDescription.xml")
+}
+
+/// Where the vehicle FMU's generated FMI 3.0 `terminalsAndIcons.xml` is kept, relative to the
+/// workspace root (in the archive it is [`ENTRY_TERMINALS_AND_ICONS`]).
+pub fn committed_vehicle_terminals_and_icons_path() -> PathBuf {
+    Path::new("vehicle-fmu")
+        .join("modelDescription")
+        .join(FmiVersion::Fmi3.folder_name())
+        .join("terminalsAndIcons.xml")
 }
 
 /// The `coupled-isolator` crate's version. `build-fmu` only sees its own

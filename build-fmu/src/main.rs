@@ -12,8 +12,9 @@ use std::process::ExitCode;
 
 use build_fmu::{
     committed_model_description_path, committed_terminals_and_icons_path,
-    committed_vehicle_model_description_path, fmi3_terminals_and_icons, package, package_model,
-    vehicle_model_info, workspace_root, FmiVersion,
+    committed_vehicle_model_description_path, committed_vehicle_terminals_and_icons_path,
+    fmi3_terminals_and_icons, package, package_model, vehicle_model_info,
+    vehicle_terminals_and_icons, workspace_root, FmiVersion,
 };
 use coupled_isolator::logging::MODEL_IDENTIFIER;
 
@@ -25,7 +26,8 @@ with freshly generated model descriptions. With --write-model-descriptions it
 instead writes modelDescription/fmi2/modelDescription.xml,
 modelDescription/fmi3/modelDescription.xml and
 modelDescription/fmi3/terminalsAndIcons.xml in the workspace, and the
-vehicle FMU's vehicle-fmu/modelDescription/fmi{2,3}/modelDescription.xml (the
+vehicle FMU's vehicle-fmu/modelDescription/fmi{2,3}/modelDescription.xml and
+vehicle-fmu/modelDescription/fmi3/terminalsAndIcons.xml (the
 committed copies a test compares against; packaging never touches them, so
 that test still sees a stale file).
 
@@ -104,6 +106,10 @@ fn write_model_descriptions(root: &Path) -> Result<(), String> {
         fs::write(&path, vehicle.model_description(version)).map_err(with_path(&path, "write"))?;
         println!("wrote {}", relative.display());
     }
+    let relative = committed_vehicle_terminals_and_icons_path();
+    let path = root.join(&relative);
+    fs::write(&path, vehicle_terminals_and_icons()).map_err(with_path(&path, "write"))?;
+    println!("wrote {}", relative.display());
     Ok(())
 }
 

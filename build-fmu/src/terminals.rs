@@ -18,8 +18,18 @@
 //! how a causal co-simulation coupling is wired. Member names are the variable names without the
 //! terminal prefix, the scheme §2.4.9 suggests (`<ModelVariable name> = <terminalName>.<memberName>`).
 //! `terminalKind` is vendor-specific, so it starts with `_` and the model name (§2.4.9: "Vendor
-//! specific terminal kinds should start with `_vendorName` or `_toolName`"); a carrier FMU
-//! (phase 2: the vehicle) declares a terminal of the same kind with the same member names.
+//! specific terminal kinds should start with `_vendorName` or `_toolName`").
+//!
+//! The vehicle FMU ([`VEHICLE_TERMINALS`]) is the carrier: its terminal `mount` has the same
+//! `terminalKind`, `matchingRule="plug"` and the same nine `memberName`s, with the complementary
+//! causalities (motion out, load in). §2.4.9 defines no counterpart ("socket") kind: `plug`
+//! matches "based on `memberName`" and "an importer should connect terminals only if all member
+//! variables are present and match", the `terminalKind` is what "define[s] domain specific member
+//! variable sequences, member names and order", and "the FMU standard does not require that the
+//! causality of the terminal member variables in connected terminals match. This must be handled
+//! by the importer." One kind for both sides is therefore the contract; a second kind would only
+//! connect in tools that choose to accept "a different or unknown `terminalKind`". The
+//! complementary causality is this project's own rule, checked by the tests.
 
 use std::io;
 
@@ -40,25 +50,51 @@ pub const ENTRY_FMI2_ICON: &str = "model.png";
 /// hinges, platform, payload).
 pub const ICON_PNG: &[u8] = include_bytes!("../assets/model.png");
 
-/// One member of a terminal: its `memberName` and the variable it stands for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TerminalMember {
-    /// `memberName`, unique within the terminal.
-    pub member_name: &'static str,
-    /// The variable (`variableName` is its name in the variable table).
-    pub variable: Var,
+/// The vehicle FMU's icon: 128×128 px PNG drawn by `scripts/draw-icon.py` (half-car body on two
+/// wheels over a rough road, the isolator on the body at the mount).
+pub const VEHICLE_ICON_PNG: &[u8] = include_bytes!("../assets/vehicle.png");
+
+/// The `terminalKind` of a planar mechanical flange with its load: the isolator's `base` and the
+/// vehicle's `mount`.
+pub const PLANAR_FLANGE_WITH_LOAD: &str = "_CoupledIsolator.PlanarFlangeWithLoad";
+
+/// A row of a variable table that a terminal member can name.
+pub trait TableVariable: Copy {
+    /// The variable's name in its table.
+    fn variable_name(self) -> &'static str;
 }
 
-impl TerminalMember {
-    /// The `variableName`: the variable's name in `coupled_isolator::variables::VARIABLES`.
-    pub fn variable_name(&self) -> &'static str {
-        VARIABLES[self.variable as usize].name
+impl TableVariable for Var {
+    fn variable_name(self) -> &'static str {
+        VARIABLES[self as usize].name
     }
 }
 
-/// One `<Terminal>`.
+impl TableVariable for vehicle::fmu::Var {
+    fn variable_name(self) -> &'static str {
+        vehicle::fmu::VARIABLES[self.index()].name
+    }
+}
+
+/// One member of a terminal: its `memberName` and the variable it stands for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Terminal {
+pub struct TerminalMember<V = Var> {
+    /// `memberName`, unique within the terminal.
+    pub member_name: &'static str,
+    /// The variable (`variableName` is its name in the variable table).
+    pub variable: V,
+}
+
+impl<V: TableVariable> TerminalMember<V> {
+    /// The `variableName`: the variable's name in its model's table.
+    pub fn variable_name(&self) -> &'static str {
+        self.variable.variable_name()
+    }
+}
+
+/// One `<Terminal>`, its members rows of the table of `V` (the isolator's by default).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Terminal<V: 'static = Var> {
     /// `name`, unique on its level.
     pub name: &'static str,
     /// `matchingRule`: `plug`, `bus`, `sequence` or `none` (§2.4.9).
@@ -68,13 +104,13 @@ pub struct Terminal {
     /// `description`.
     pub description: &'static str,
     /// The members, in order.
-    pub members: &'static [TerminalMember],
+    pub members: &'static [TerminalMember<V>],
 }
 
 /// `variableKind` of every member (see the module documentation).
 pub const VARIABLE_KIND: &str = "signal";
 
-const fn member(member_name: &'static str, variable: Var) -> TerminalMember {
+const fn member<V>(member_name: &'static str, variable: V) -> TerminalMember<V> {
     TerminalMember {
         member_name,
         variable,
@@ -86,7 +122,7 @@ pub const TERMINALS: [Terminal; 2] = [
     Terminal {
         name: "base",
         matching_rule: "plug",
-        terminal_kind: "_CoupledIsolator.PlanarFlangeWithLoad",
+        terminal_kind: PLANAR_FLANGE_WITH_LOAD,
         description: "Planar mechanical flange where the isolator stands: base pose and velocity \
                       in (X right, Y up, theta counter-clockwise), the load the isolator puts on \
                       the base out (inertial frame, about the base reference point)",
@@ -121,8 +157,47 @@ pub const TERMINALS: [Terminal; 2] = [
     },
 ];
 
-/// The `terminalsAndIcons.xml` text. Deterministic.
+/// The vehicle FMU's terminal: the mount, the isolator's `base` seen from the carrier (same kind,
+/// rule and member names; the motion goes out, the isolator's load comes in). The mount
+/// accelerations (`mount.ax .ay .alpha`) are in no terminal: the isolator's base takes none (it
+/// reconstructs the base acceleration from the motion it is given), so they are not part of the
+/// flange, and nothing in this project consumes them as a group.
+pub const VEHICLE_TERMINALS: [Terminal<vehicle::fmu::Var>; 1] = {
+    use vehicle::fmu::Var as V;
+    [Terminal {
+        name: "mount",
+        matching_rule: "plug",
+        terminal_kind: PLANAR_FLANGE_WITH_LOAD,
+        description: "Planar mechanical flange where the isolator stands on the body: mount pose \
+                      and velocity out (X right = forward, Y up, theta counter-clockwise \
+                      = nose up, from the static equilibrium), the load the isolator puts on the body in (its base.fx, \
+                      base.fy, base.torque)",
+        members: &[
+            member("x", V::MountX),
+            member("y", V::MountY),
+            member("theta", V::MountTheta),
+            member("vx", V::MountVx),
+            member("vy", V::MountVy),
+            member("omega", V::MountOmega),
+            member("fx", V::MountFx),
+            member("fy", V::MountFy),
+            member("torque", V::MountTorque),
+        ],
+    }]
+};
+
+/// The isolator's `terminalsAndIcons.xml` text. Deterministic.
 pub fn fmi3_terminals_and_icons() -> String {
+    terminals_and_icons(&TERMINALS)
+}
+
+/// The vehicle FMU's `terminalsAndIcons.xml` text. Deterministic.
+pub fn vehicle_terminals_and_icons() -> String {
+    terminals_and_icons(&VEHICLE_TERMINALS)
+}
+
+/// A `terminalsAndIcons.xml` with the icon extent and `terminals`.
+fn terminals_and_icons<V: TableVariable>(terminals: &[Terminal<V>]) -> String {
     document(|writer| {
         element_with_children(
             writer,
@@ -132,7 +207,7 @@ pub fn fmi3_terminals_and_icons() -> String {
             |writer| {
                 graphical_representation(writer)?;
                 element_with_children(writer, "Terminals", &vec![], |writer| {
-                    TERMINALS
+                    terminals
                         .iter()
                         .try_for_each(|terminal| write_terminal(writer, terminal))
                 })
@@ -160,7 +235,10 @@ fn graphical_representation(writer: &mut XmlWriter) -> io::Result<()> {
     })
 }
 
-fn write_terminal(writer: &mut XmlWriter, terminal: &Terminal) -> io::Result<()> {
+fn write_terminal<V: TableVariable>(
+    writer: &mut XmlWriter,
+    terminal: &Terminal<V>,
+) -> io::Result<()> {
     let attributes: Attributes = vec![
         ("name", terminal.name.to_owned()),
         ("matchingRule", terminal.matching_rule.to_owned()),

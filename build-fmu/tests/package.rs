@@ -5,8 +5,9 @@ use std::io::Read;
 use std::path::Path;
 
 use build_fmu::{
-    documentation_html, fmi3_terminals_and_icons, package, FmiVersion, ENTRY_DOCUMENTATION,
-    ENTRY_FMI2_ICON, ENTRY_FMI3_ICON, ENTRY_MODEL_DESCRIPTION, ENTRY_TERMINALS_AND_ICONS, ICON_PNG,
+    documentation_html, fmi3_terminals_and_icons, package, package_model, vehicle_model_info,
+    vehicle_terminals_and_icons, FmiVersion, ENTRY_DOCUMENTATION, ENTRY_FMI2_ICON, ENTRY_FMI3_ICON,
+    ENTRY_MODEL_DESCRIPTION, ENTRY_TERMINALS_AND_ICONS, ICON_PNG, VEHICLE_ICON_PNG,
 };
 use zip::{CompressionMethod, ZipArchive};
 
@@ -70,6 +71,45 @@ fn archives_hold_the_standard_paths() {
                 _ => DUMMY_LIBRARY.to_vec(),
             };
             assert!(*contents == expected, "{name} differs");
+        }
+    }
+}
+
+#[test]
+fn vehicle_archives_hold_the_icon_and_terminals_at_the_same_paths() {
+    let directory = tempfile::tempdir().expect("temp dir");
+    let library = directory.path().join("libdummy.so");
+    fs::write(&library, DUMMY_LIBRARY).expect("write the dummy library");
+    let info = vehicle_model_info();
+    for (version, extra) in [
+        (FmiVersion::Fmi2, &[ENTRY_FMI2_ICON][..]),
+        (
+            FmiVersion::Fmi3,
+            &[ENTRY_TERMINALS_AND_ICONS, ENTRY_FMI3_ICON][..],
+        ),
+    ] {
+        let fmu = directory
+            .path()
+            .join(format!("{}.fmu", version.folder_name()));
+        package_model(&info, version, &library, &fmu).expect("package");
+        let found = entries(&fmu);
+        let names: Vec<&str> = found.iter().map(|(name, _, _)| name.as_str()).collect();
+        let library_entry = info.shared_library_entry(version);
+        let mut expected = vec![
+            ENTRY_MODEL_DESCRIPTION,
+            library_entry.as_str(),
+            ENTRY_DOCUMENTATION,
+        ];
+        expected.extend_from_slice(extra);
+        assert_eq!(names, expected);
+        for (name, contents, _) in &found {
+            match name.as_str() {
+                ENTRY_TERMINALS_AND_ICONS => {
+                    assert!(*contents == vehicle_terminals_and_icons().into_bytes());
+                }
+                ENTRY_FMI2_ICON | ENTRY_FMI3_ICON => assert!(contents == VEHICLE_ICON_PNG),
+                _ => {}
+            }
         }
     }
 }

@@ -1,11 +1,13 @@
-//! The files committed under `modelDescription/` are exactly what the
-//! generator produces from the current variable table.
+//! The files committed under `modelDescription/` (and the vehicle's terminals under
+//! `vehicle-fmu/modelDescription/`) are exactly what the generator produces from the current
+//! variable tables. The vehicle's model descriptions: `tests/vehicle.rs`.
 
 use std::fs;
 
 use build_fmu::{
-    committed_model_description_path, committed_terminals_and_icons_path, fmi3_terminals_and_icons,
-    workspace_root, FmiVersion,
+    committed_model_description_path, committed_terminals_and_icons_path,
+    committed_vehicle_terminals_and_icons_path, fmi3_terminals_and_icons,
+    vehicle_terminals_and_icons, workspace_root, FmiVersion,
 };
 use std::path::Path;
 
@@ -50,5 +52,13 @@ fn committed_terminals_and_icons_are_current() {
     assert_current(
         &committed_terminals_and_icons_path(),
         &fmi3_terminals_and_icons(),
+    );
+}
+
+#[test]
+fn committed_vehicle_terminals_and_icons_are_current() {
+    assert_current(
+        &committed_vehicle_terminals_and_icons_path(),
+        &vehicle_terminals_and_icons(),
     );
 }

@@ -1,12 +1,18 @@
-//! The FMI 3.0 `terminalsAndIcons.xml`: parsed back with roxmltree, every member is a real
-//! variable of the generated FMI 3.0 model description with the causality its role needs, member
-//! names follow the standard's suggested scheme, and the icon is a real PNG. Schema validation
-//! against fmpy's `fmi3TerminalsAndIcons.xsd` is in `tests/python/test_terminals_and_icons.py`
-//! (lxml; no XSD validator is available to the Rust tests).
+//! The FMI 3.0 `terminalsAndIcons.xml` of both FMUs: parsed back with roxmltree, every member is
+//! a real variable of the generated FMI 3.0 model description with the causality its role needs,
+//! member names follow the standard's suggested scheme, the vehicle's `mount` pairs one to one
+//! with the isolator's `base` (kind, rule, member names, complementary causalities, units), and
+//! the icons are real PNGs. Schema validation against fmpy's `fmi3TerminalsAndIcons.xsd` is in
+//! `tests/python/test_terminals_and_icons.py` (lxml; no XSD validator is available to the Rust
+//! tests).
 
-use std::collections::{HashMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 
-use build_fmu::{fmi3_model_description, fmi3_terminals_and_icons, ICON_PNG, TERMINALS};
+use build_fmu::{
+    fmi3_model_description, fmi3_terminals_and_icons, vehicle_model_info,
+    vehicle_terminals_and_icons, FmiVersion, ICON_PNG, PLANAR_FLANGE_WITH_LOAD, TERMINALS,
+    VEHICLE_ICON_PNG, VEHICLE_TERMINALS,
+};
 
 /// Variable name -> causality, from the generated FMI 3.0 model description.
 fn model_variables(model_description: &str) -> HashMap<String, String> {
@@ -69,10 +75,12 @@ fn problems(terminals: &str, variables: &HashMap<String, String>) -> Vec<String>
             if member.attribute("variableKind") != Some("signal") {
                 problems.push(format!("{variable}: variableKind is not signal"));
             }
-            // The base flange: motion in, load out; the platform: motion out.
+            // The isolator's base flange: motion in, load out; the platform: motion out. The
+            // vehicle's mount, the other side of the base: motion out, load in.
             let expected = match (name, member_name) {
                 ("base", "fx" | "fy" | "torque") | ("platform", _) => "output",
-                ("base", _) => "input",
+                ("mount", "fx" | "fy" | "torque") | ("base", _) => "input",
+                ("mount", _) => "output",
                 _ => "unknown terminal",
             };
             match variables.get(variable) {
@@ -116,10 +124,164 @@ fn the_checks_catch_a_wrong_document() {
 }
 
 #[test]
-fn the_icon_is_a_128_pixel_png() {
-    assert_eq!(&ICON_PNG[..8], b"\x89PNG\r\n\x1a\n");
-    assert_eq!(&ICON_PNG[12..16], b"IHDR");
-    let width = u32::from_be_bytes(ICON_PNG[16..20].try_into().unwrap());
-    let height = u32::from_be_bytes(ICON_PNG[20..24].try_into().unwrap());
+fn the_vehicle_mount_is_a_real_flange_of_the_vehicle() {
+    let variables = model_variables(&vehicle_model_info().model_description(FmiVersion::Fmi3));
+    let text = vehicle_terminals_and_icons();
+    assert_eq!(problems(&text, &variables), Vec::<String>::new());
+    assert_eq!(text.matches("<Terminal ").count(), VEHICLE_TERMINALS.len());
+    assert_eq!(text.matches("<TerminalMemberVariable ").count(), 9);
+    // The same icon extent as the isolator's: only the terminals differ.
+    let extent = |text: &str| text[..text.find("<Terminals>").expect("Terminals")].to_owned();
+    assert_eq!(extent(&text), extent(&fmi3_terminals_and_icons()));
+}
+
+/// One terminal as an importer sees it: kind, rule, and per `memberName` the variable's
+/// (variableKind, causality, unit).
+#[derive(Debug, PartialEq)]
+struct Flange {
+    kind: String,
+    rule: String,
+    members: BTreeMap<String, (String, String, String)>,
+}
+
+/// The terminal `name` of `terminals`, its members looked up in `model_description`.
+fn flange(terminals: &str, name: &str, model_description: &str) -> Flange {
+    let md = roxmltree::Document::parse(model_description).expect("valid XML");
+    let variable = |variable_name: &str| {
+        md.descendants()
+            .find(|node| {
+                node.has_attribute("valueReference")
+                    && node.attribute("name") == Some(variable_name)
+            })
+            .unwrap_or_else(|| panic!("{variable_name} is no model variable"))
+    };
+    let document = roxmltree::Document::parse(terminals).expect("valid XML");
+    let terminal = document
+        .descendants()
+        .find(|node| node.has_tag_name("Terminal") && node.attribute("name") == Some(name))
+        .unwrap_or_else(|| panic!("no terminal {name}"));
+    let attribute = |key| terminal.attribute(key).unwrap_or_default().to_owned();
+    let mut members = BTreeMap::new();
+    for member in terminal
+        .children()
+        .filter(|node| node.has_tag_name("TerminalMemberVariable"))
+    {
+        let row = variable(member.attribute("variableName").expect("variableName"));
+        let value = (
+            member
+                .attribute("variableKind")
+                .unwrap_or_default()
+                .to_owned(),
+            row.attribute("causality").unwrap_or("local").to_owned(),
+            row.attribute("unit").unwrap_or_default().to_owned(),
+        );
+        let previous = members.insert(
+            member
+                .attribute("memberName")
+                .expect("memberName")
+                .to_owned(),
+            value,
+        );
+        assert!(previous.is_none(), "{name}: a memberName twice");
+    }
+    Flange {
+        kind: attribute("terminalKind"),
+        rule: attribute("matchingRule"),
+        members,
+    }
+}
+
+/// The flange as its counterpart must look: causalities swapped.
+fn counterpart(flange: &Flange) -> Flange {
+    let swap = |causality: &str| match causality {
+        "input" => "output".to_owned(),
+        "output" => "input".to_owned(),
+        other => panic!("a flange member of causality {other}"),
+    };
+    Flange {
+        kind: flange.kind.clone(),
+        rule: flange.rule.clone(),
+        members: flange
+            .members
+            .iter()
+            .map(|(name, (kind, causality, unit))| {
+                (name.clone(), (kind.clone(), swap(causality), unit.clone()))
+            })
+            .collect(),
+    }
+}
+
+#[test]
+fn the_vehicle_mount_plugs_into_the_isolator_base_one_to_one() {
+    let base = flange(
+        &fmi3_terminals_and_icons(),
+        "base",
+        &fmi3_model_description(),
+    );
+    let mount = flange(
+        &vehicle_terminals_and_icons(),
+        "mount",
+        &vehicle_model_info().model_description(FmiVersion::Fmi3),
+    );
+    assert_eq!(base.kind, PLANAR_FLANGE_WITH_LOAD);
+    assert_eq!(base.rule, "plug");
+    assert_eq!(base.members.len(), 9);
+    // Same kind, rule, memberNames, variableKinds and units; every input meets an output.
+    assert_eq!(mount, counterpart(&base));
+}
+
+#[test]
+fn the_pairing_check_catches_a_mismatch() {
+    let base = flange(
+        &fmi3_terminals_and_icons(),
+        "base",
+        &fmi3_model_description(),
+    );
+    let vehicle_md = vehicle_model_info().model_description(FmiVersion::Fmi3);
+    let good = vehicle_terminals_and_icons();
+    for (what, text) in [
+        (
+            "member name",
+            good.replace(r#"memberName="vy""#, r#"memberName="vz""#),
+        ),
+        (
+            "kind",
+            good.replace(PLANAR_FLANGE_WITH_LOAD, "_CoupledIsolator.Socket"),
+        ),
+        (
+            "rule",
+            good.replace(r#"matchingRule="plug""#, r#"matchingRule="bus""#),
+        ),
+        // mount.ax is an output like mount.x, but of another unit.
+        (
+            "unit",
+            good.replace(r#"variableName="mount.x""#, r#"variableName="mount.ax""#),
+        ),
+        // An input where an output belongs.
+        (
+            "causality",
+            good.replace(r#"variableName="mount.x""#, r#"variableName="mount.fx""#),
+        ),
+    ] {
+        assert_ne!(
+            flange(&text, "mount", &vehicle_md),
+            counterpart(&base),
+            "{what}"
+        );
+    }
+}
+
+fn assert_png_128(png: &[u8]) {
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    assert_eq!(&png[12..16], b"IHDR");
+    let width = u32::from_be_bytes(png[16..20].try_into().unwrap());
+    let height = u32::from_be_bytes(png[20..24].try_into().unwrap());
     assert_eq!((width, height), (128, 128));
+}
+
+#[test]
+fn the_icons_are_128_pixel_pngs() {
+    assert_png_128(ICON_PNG);
+    assert_png_128(VEHICLE_ICON_PNG);
+    assert!(ICON_PNG != VEHICLE_ICON_PNG, "each FMU has its own icon");
 }
