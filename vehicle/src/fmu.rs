@@ -361,6 +361,11 @@ at its own static equilibrium with its base at 0 starts at rest with it;</li>
 mount.torque</code>: its load on the body (heave force <code>F_y</code>, pitch moment
 <code>T + x_m F_y - h_m F_x</code>), held over each communication step.</li>
 </ul>
+<p>In FMI 3.0 the nine are the terminal <code>mount</code>
+(<code>terminalsAndIcons/terminalsAndIcons.xml</code>: <code>matchingRule="plug"</code>,
+<code>terminalKind="_CoupledIsolator.PlanarFlangeWithLoad"</code>, member names <code>x y theta
+vx vy omega fx fy torque</code>), the isolator's terminal <code>base</code> seen from the body: a
+tool that reads terminals connects <code>mount</code> to <code>base</code> in one move.</p>
 <p><code>mount.ax mount.ay mount.alpha</code> are the mount's accelerations (they depend on the
 load inputs directly), for comparing the body's vibration with the payload's. There are no
 enumeration variables (libcosim ignores them): the road class is an Integer.</p>
