@@ -16,7 +16,10 @@ use coupled_isolator::variables::{Causality, Unit, Variability};
 
 use crate::half_car::{HalfCarParameters, MountLoad};
 use crate::road::{RoadClass, RoadSettings};
-use crate::simulation::{Vehicle, VehicleSettings, VehicleState, DEFAULT_PAYLOAD_WEIGHT};
+use crate::simulation::{
+    Vehicle, VehicleSettings, VehicleState, DEFAULT_MAX_STEPS_PER_ADVANCE, DEFAULT_PAYLOAD_WEIGHT,
+    WORK_LIMIT_REACHED,
+};
 
 /// The shared library's name inside the FMU, and the model name.
 pub const MODEL_IDENTIFIER: &str = "VehicleRoadInput";
@@ -69,6 +72,8 @@ pub enum Var {
     TyreForceFront,
     TyreForceRear,
     Distance,
+    // After the outputs so that no earlier value reference moved when it was added.
+    SolverMaxStepsPerCommunicationStep,
 }
 
 impl Var {
@@ -83,7 +88,7 @@ impl Var {
 }
 
 /// Number of variables.
-pub const VARIABLE_COUNT: usize = Var::Distance as usize + 1;
+pub const VARIABLE_COUNT: usize = Var::SolverMaxStepsPerCommunicationStep as usize + 1;
 
 const POSITIVE: Option<f64> = Some(0.0);
 const fn parameter(
@@ -176,6 +181,7 @@ pub static VARIABLES: [ModelVariable; VARIABLE_COUNT] = {
         output("tyre.forceFront", "N", "Front tyre force (negative: a real wheel would have lifted off)"),
         output("tyre.forceRear", "N", "Rear tyre force"),
         output("distance", "m", "Distance travelled by the front wheel"),
+        ModelVariable::integer_parameter("solver.maxStepsPerCommunicationStep", DEFAULT_MAX_STEPS_PER_ADVANCE as i32, 1, i32::MAX, "Work limit: the most internal steps one doStep may take; a step that needs more is discarded (Discard, the FMU back at the step's start)"),
     ]
 };
 
@@ -216,6 +222,12 @@ pub fn settings_from(values: &[f64]) -> Result<VehicleSettings, String> {
         .filter(|_| class.fract() == 0.0)
         .copied()
         .ok_or_else(|| format!("road.class = {class} is not 1 (A) to 5 (E)"))?;
+    let limit = v(Var::SolverMaxStepsPerCommunicationStep);
+    if !(limit >= 1.0) || limit.fract() != 0.0 {
+        return Err(format!(
+            "solver.maxStepsPerCommunicationStep = {limit} is not a positive integer"
+        ));
+    }
     let seed = v(Var::RoadSeed);
     if !(seed >= 0.0) || seed.fract() != 0.0 {
         return Err(format!("road.seed = {seed} is not a non-negative integer"));
@@ -256,6 +268,8 @@ pub fn settings_from(values: &[f64]) -> Result<VehicleSettings, String> {
         relative_tolerance: v(Var::SolverRelativeTolerance),
         absolute_tolerance: v(Var::SolverAbsoluteTolerance),
         max_step: v(Var::SolverMaxStep),
+        // A validated integer in [1, 2^31): exact.
+        max_steps_per_advance: limit as u64,
     })
 }
 
@@ -299,7 +313,15 @@ impl FmuModel for VehicleModel {
     ) -> Result<(), StepFailure> {
         self.0
             .advance(state, load_from(values), time, end)
-            .map_err(|reason| StepFailure { reason })
+            .map_err(|reason| StepFailure {
+                reason: if reason.starts_with(WORK_LIMIT_REACHED) {
+                    format!(
+                        "{reason} (solver.maxStepsPerCommunicationStep): take smaller communication steps or raise it"
+                    )
+                } else {
+                    reason
+                },
+            })
     }
 
     fn outputs(&self, state: &VehicleState, time: f64, values: &mut [f64]) {
@@ -373,7 +395,9 @@ print(r['mount.ay'].std())</pre>
 <h2 id="fmi">FMI</h2>
 <p>Co-Simulation only (FMI 2.0 and 3.0), variable communication steps, FMU state get/set and
 serialization. A step the integrator cannot complete returns Discard with the FMU back at the
-step's start. Parameters are fixed: set them before the end of initialization. Log categories
+step's start; so does a step that needs more than
+<code>solver.maxStepsPerCommunicationStep</code> internal steps (the work limit, so that a huge step
+such as 1e300 s cannot compute for ever). Parameters are fixed: set them before the end of initialization. Log categories
 as the isolator's.</p>
 "#;
 
@@ -397,6 +421,10 @@ mod tests {
             (Var::MountAy, "mount.ay"),
             (Var::RoadClass, "road.class"),
             (Var::Distance, "distance"),
+            (
+                Var::SolverMaxStepsPerCommunicationStep,
+                "solver.maxStepsPerCommunicationStep",
+            ),
         ];
         for (var, name) in names {
             assert_eq!(VARIABLES[var.index()].name, name);

@@ -16,6 +16,10 @@ use crate::road::{RoadProfile, RoadSettings};
 /// minus this.
 pub const DEFAULT_PAYLOAD_WEIGHT: f64 = 1.086 * 9.81;
 
+/// The default work limit: 10 s of simulated time per call at the default 1 ms largest step,
+/// about a second of computing (100 µs per internal step measured on a shared machine).
+pub const DEFAULT_MAX_STEPS_PER_ADVANCE: u64 = 10_000;
+
 /// Everything a [`Vehicle`] is built from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VehicleSettings {
@@ -35,11 +39,15 @@ pub struct VehicleSettings {
     pub absolute_tolerance: f64,
     /// Largest internal step, s.
     pub max_step: f64,
+    /// The most internal steps one [`Vehicle::advance`] may take (>= 1): a longer call stops
+    /// with an error at its last good time instead of computing for ever (a step of 1e300 s).
+    pub max_steps_per_advance: u64,
 }
 
 impl Default for VehicleSettings {
     /// The default car on a class C road (seed 1) at 20 m/s, the isolator's default payload
-    /// resting on the mount, tolerances 1e-8 / 1e-10 and at most 1 ms per internal step.
+    /// resting on the mount, tolerances 1e-8 / 1e-10, at most 1 ms per internal step and
+    /// [`DEFAULT_MAX_STEPS_PER_ADVANCE`] internal steps per call.
     fn default() -> Self {
         VehicleSettings {
             car: HalfCarParameters::default(),
@@ -53,9 +61,14 @@ impl Default for VehicleSettings {
             relative_tolerance: 1e-8,
             absolute_tolerance: 1e-10,
             max_step: 1e-3,
+            max_steps_per_advance: DEFAULT_MAX_STEPS_PER_ADVANCE,
         }
     }
 }
+
+/// How [`Vehicle::advance`]'s message for a call stopped by
+/// [`VehicleSettings::max_steps_per_advance`] begins.
+pub const WORK_LIMIT_REACHED: &str = "reached the work limit";
 
 /// A car on its road, built from [`VehicleSettings`].
 #[derive(Debug, Clone)]
@@ -104,6 +117,9 @@ impl Vehicle {
                 return Err(format!("solver {name} = {value} must be finite and > 0"));
             }
         }
+        if settings.max_steps_per_advance == 0 {
+            return Err("solver work limit = 0 internal steps per call must be >= 1".into());
+        }
         let reference = car.static_equilibrium(&load);
         Ok(Vehicle {
             settings,
@@ -138,7 +154,8 @@ impl Vehicle {
                 s.relative_tolerance,
                 [s.absolute_tolerance; STATE_COUNT],
                 s.max_step,
-            ),
+            )
+            .with_max_steps_per_call(s.max_steps_per_advance),
         }
     }
 
@@ -178,7 +195,7 @@ impl Vehicle {
                     "the integrator needed a step of {step:e} s at t = {time} to meet its tolerance"
                 ),
                 SolverError::TooManySteps { time, steps } => {
-                    format!("{steps} internal steps were not enough (reached t = {time})")
+                    format!("{WORK_LIMIT_REACHED} of {steps} internal steps per call at t = {time}")
                 }
                 SolverError::NonFinite { time } => {
                     format!("the state became non-finite at t = {time}")

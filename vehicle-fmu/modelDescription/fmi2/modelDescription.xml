@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRoadInput" guid="{9eb0e4d3-fc5f-8ce2-e5ac-059584418d87}" description="Pitch-plane half-car (body heave and pitch, two axles) driven at constant speed over a reproducible ISO 8608 random road (classes A-E, seeded), carrying the CoupledIsolator: mount motion out (the isolator&apos;s base inputs), the isolator&apos;s base load in (two-way coupling)" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRoadInput" guid="{3137d24e-29f4-6051-26e8-0054317bf732}" description="Pitch-plane half-car (body heave and pitch, two axles) driven at constant speed over a reproducible ISO 8608 random road (classes A-E, seeded), carrying the CoupledIsolator: mount motion out (the isolator&apos;s base inputs), the isolator&apos;s base load in (two-way coupling)" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="VehicleRoadInput" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -181,6 +181,9 @@
     </ScalarVariable>
     <ScalarVariable name="distance" valueReference="42" description="Distance travelled by the front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.maxStepsPerCommunicationStep" valueReference="43" description="Work limit: the most internal steps one doStep may take; a step that needs more is discarded (Discard, the FMU back at the step&apos;s start)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2147483647" start="10000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="VehicleRoadInput" instantiationToken="{9eb0e4d3-fc5f-8ce2-e5ac-059584418d87}" description="Pitch-plane half-car (body heave and pitch, two axles) driven at constant speed over a reproducible ISO 8608 random road (classes A-E, seeded), carrying the CoupledIsolator: mount motion out (the isolator&apos;s base inputs), the isolator&apos;s base load in (two-way coupling)" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="VehicleRoadInput" instantiationToken="{3137d24e-29f4-6051-26e8-0054317bf732}" description="Pitch-plane half-car (body heave and pitch, two axles) driven at constant speed over a reproducible ISO 8608 random road (classes A-E, seeded), carrying the CoupledIsolator: mount motion out (the isolator&apos;s base inputs), the isolator&apos;s base load in (two-way coupling)" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="VehicleRoadInput" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -95,6 +95,7 @@
     <Float64 name="tyre.forceFront" valueReference="40" description="Front tyre force (negative: a real wheel would have lifted off)" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="tyre.forceRear" valueReference="41" description="Rear tyre force" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="distance" valueReference="42" description="Distance travelled by the front wheel" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Int32 name="solver.maxStepsPerCommunicationStep" valueReference="43" description="Work limit: the most internal steps one doStep may take; a step that needs more is discarded (Discard, the FMU back at the step&apos;s start)" causality="parameter" variability="fixed" initial="exact" min="1" max="2147483647" start="10000"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="29" dependencies=""/>
