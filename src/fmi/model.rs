@@ -274,6 +274,17 @@ impl<S> ModelCore<S> {
     }
 }
 
+/// Bytes of the checksum that ends a serialized state.
+const CHECKSUM_LEN: usize = 8;
+
+/// FNV-1a (64 bit) of a serialized state's header and body: detects truncation and any
+/// single-bit error (not a cryptographic hash: it guards against accidents, not attackers).
+fn checksum(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &byte| {
+        (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
 /// One instance of a Co-Simulation FMU of the model `M`.
 pub struct ModelInstance<M: FmuModel> {
     sink: Option<Box<dyn LogSink>>,
@@ -839,6 +850,8 @@ impl<M: FmuModel> FmiInstance for ModelInstance<M> {
         let body = postcard::to_stdvec(state)
             .map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
         bytes.extend_from_slice(&body);
+        let sum = checksum(&bytes);
+        bytes.extend_from_slice(&sum.to_le_bytes());
         Ok(bytes)
     }
 
@@ -854,7 +867,26 @@ impl<M: FmuModel> FmiInstance for ModelInstance<M> {
         if &bytes[M::STATE_MAGIC.len()..header] != token {
             return Err("the serialized state comes from a different build of this FMU (instantiation token differs)".into());
         }
-        let core: ModelCore<M::State> = postcard::from_bytes(&bytes[header..])
+        // Every byte counts: a truncated or altered state (a flipped bit in a value, the
+        // mode, a length) could otherwise decode into a different, valid-looking state.
+        let Some(end) = bytes
+            .len()
+            .checked_sub(CHECKSUM_LEN)
+            .filter(|&end| end >= header)
+        else {
+            return Err(format!(
+                "the serialized state is corrupt: {} bytes are too short (truncated)",
+                bytes.len()
+            ));
+        };
+        let stored = u64::from_le_bytes(bytes[end..].try_into().expect("8 bytes"));
+        if stored != checksum(&bytes[..end]) {
+            return Err(
+                "the serialized state is corrupt: its checksum does not match (truncated or altered)"
+                    .into(),
+            );
+        }
+        let core: ModelCore<M::State> = postcard::from_bytes(&bytes[header..end])
             .map_err(|e| format!("the serialized state is corrupt: {e}"))?;
         if core.values.len() != M::VARIABLES.len() {
             return Err("the serialized state has the wrong number of variables".into());

@@ -289,7 +289,7 @@ impl FmuModel for VehicleModel {
     type State = VehicleState;
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const VARIABLES: &'static [ModelVariable] = &VARIABLES;
-    const STATE_MAGIC: &'static [u8; 8] = b"VEHSTv01";
+    const STATE_MAGIC: &'static [u8; 8] = b"VEHSTv02";
 
     fn instantiation_token() -> &'static str {
         static TOKEN: OnceLock<String> = OnceLock::new();

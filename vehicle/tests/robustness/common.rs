@@ -449,3 +449,89 @@ pub fn exported_by_macro(source: &str, macro_name: &str) -> Vec<String> {
     names.dedup();
     names
 }
+
+// Raw calls of either version, for the bad-argument tests and the fuzzer.
+
+pub fn c(fmu: &Fmu) -> *mut c_void {
+    fmu.c
+}
+
+/// `GetReal`/`GetFloat64` with raw pointers (FMI 3.0: `n_values` values).
+pub fn get_reals(f: &mut Fmu, vr: *const u32, nvr: usize, out: *mut f64, n_values: usize) -> i32 {
+    // SAFETY: the test passes null or arrays at least as long as the counts.
+    unsafe {
+        match f.version {
+            Version::V2 => g2::fmi2GetReal::<VI>(c(f), vr, nvr, out),
+            Version::V3 => g3::fmi3GetFloat64::<VI>(c(f), vr, nvr, out, n_values),
+        }
+    }
+}
+
+pub fn set_reals(
+    f: &mut Fmu,
+    vr: *const u32,
+    nvr: usize,
+    values: *const f64,
+    n_values: usize,
+) -> i32 {
+    // SAFETY: as for `get_reals`.
+    unsafe {
+        match f.version {
+            Version::V2 => g2::fmi2SetReal::<VI>(c(f), vr, nvr, values),
+            Version::V3 => g3::fmi3SetFloat64::<VI>(c(f), vr, nvr, values, n_values),
+        }
+    }
+}
+
+pub fn set_ints(f: &mut Fmu, vrs: &[u32], values: &[i32]) -> i32 {
+    // SAFETY: slices of their lengths.
+    unsafe {
+        match f.version {
+            Version::V2 => g2::fmi2SetInteger::<VI>(c(f), vrs.as_ptr(), vrs.len(), values.as_ptr()),
+            Version::V3 => {
+                g3::fmi3SetInt32::<VI>(c(f), vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+            }
+        }
+    }
+}
+
+pub fn get_ints(f: &mut Fmu, vrs: &[u32]) -> i32 {
+    let mut out = vec![0i32; vrs.len()];
+    // SAFETY: slices of their lengths.
+    unsafe {
+        match f.version {
+            Version::V2 => {
+                g2::fmi2GetInteger::<VI>(c(f), vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+            }
+            Version::V3 => {
+                g3::fmi3GetInt32::<VI>(c(f), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+            }
+        }
+    }
+}
+
+pub fn set_bools(f: &mut Fmu, vrs: &[u32]) -> i32 {
+    // SAFETY: one value per value reference.
+    unsafe {
+        match f.version {
+            Version::V2 => {
+                g2::fmi2SetBoolean::<VI>(c(f), vrs.as_ptr(), vrs.len(), vec![1; vrs.len()].as_ptr())
+            }
+            Version::V3 => g3::fmi3SetBoolean::<VI>(
+                c(f),
+                vrs.as_ptr(),
+                vrs.len(),
+                vec![true; vrs.len()].as_ptr(),
+                vrs.len(),
+            ),
+        }
+    }
+}
+
+pub fn set_real(f: &mut Fmu, vr: u32, value: f64) -> i32 {
+    set_reals(f, &vr, 1, &value, 1)
+}
+
+pub fn set_int(f: &mut Fmu, var: Var, value: i32) -> i32 {
+    set_ints(f, &[var.vr()], &[value])
+}

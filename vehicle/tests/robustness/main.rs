@@ -6,3 +6,4 @@
 
 mod common;
 mod discard;
+mod fmu_state;
