@@ -4,6 +4,10 @@
 //!
 //! One test binary on purpose: every integration-test binary costs a fat-LTO link in release.
 
+mod bad_input;
+mod calls;
 mod common;
 mod discard;
 mod fmu_state;
+mod fuzz;
+mod state_machine;
