@@ -47,7 +47,7 @@ fn a_discarded_step_loses_nothing_and_the_retry_gives_the_clean_bits() {
         // At most 20 internal steps (of at most 1 ms) per doStep.
         fmu.init_with(&[], &[(Var::SolverMaxStepsPerCommunicationStep, 20)]);
         let mut saved = std::ptr::null_mut();
-        for k in 0..STEPS {
+        for (k, clean) in clean.iter().enumerate() {
             let t = k as f64 * 1e-3;
             assert_eq!(fmu.set_load(load(k)), OK);
             if k == FAIL_AT {
@@ -86,7 +86,7 @@ fn a_discarded_step_loses_nothing_and_the_retry_gives_the_clean_bits() {
             );
             assert_eq!(
                 fmu.output_bits(),
-                clean[k],
+                *clean,
                 "{version:?}: step {k} after the retry"
             );
         }
