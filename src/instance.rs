@@ -150,8 +150,9 @@ impl Core {
 /// A saved FMU state.
 pub type SavedState = Core;
 
-/// Magic bytes and format version at the head of a serialized FMU state.
-const STATE_MAGIC: &[u8; 8] = b"CISOSTv1";
+/// Magic bytes and format version at the head of a serialized FMU state (v2: ends in a
+/// checksum).
+const STATE_MAGIC: &[u8; 8] = b"CISOSTv2";
 
 /// What an FMI layer asks a step to do when it cannot be completed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -848,31 +849,18 @@ impl Instance {
         );
     }
 
-    /// Serializes a saved state.
+    /// Serializes a saved state (the layout and checks of every model's: `crate::fmi`).
     pub fn serialize_state(state: &SavedState) -> Result<Vec<u8>, String> {
-        let mut bytes = STATE_MAGIC.to_vec();
-        bytes.extend_from_slice(crate::variables::instantiation_token().as_bytes());
-        let body = postcard::to_stdvec(state)
-            .map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
-        bytes.extend_from_slice(&body);
-        Ok(bytes)
+        crate::fmi::serialize_fmu_state(STATE_MAGIC, crate::variables::instantiation_token(), state)
     }
 
-    /// Reads a serialized state, checking that it came from this FMU version.
+    /// Reads a serialized state, checking that it came from this FMU version and is intact.
     pub fn deserialize_state(bytes: &[u8]) -> Result<Box<SavedState>, String> {
-        let token = crate::variables::instantiation_token().as_bytes();
-        let header = STATE_MAGIC.len() + token.len();
-        if bytes.len() < header || &bytes[..STATE_MAGIC.len()] != STATE_MAGIC {
-            return Err(format!(
-                "{} bytes are not a serialized state of this FMU (wrong header)",
-                bytes.len()
-            ));
-        }
-        if &bytes[STATE_MAGIC.len()..header] != token {
-            return Err("the serialized state comes from a different build of this FMU (instantiation token differs)".into());
-        }
-        let core: Core = postcard::from_bytes(&bytes[header..])
-            .map_err(|e| format!("the serialized state is corrupt: {e}"))?;
+        let core: Core = crate::fmi::deserialize_fmu_state(
+            STATE_MAGIC,
+            crate::variables::instantiation_token(),
+            bytes,
+        )?;
         if core.values.len() != VARIABLE_COUNT {
             return Err("the serialized state has the wrong number of variables".into());
         }

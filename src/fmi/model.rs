@@ -274,17 +274,6 @@ impl<S> ModelCore<S> {
     }
 }
 
-/// Bytes of the checksum that ends a serialized state.
-const CHECKSUM_LEN: usize = 8;
-
-/// FNV-1a (64 bit) of a serialized state's header and body: detects truncation and any
-/// single-bit error (not a cryptographic hash: it guards against accidents, not attackers).
-fn checksum(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &byte| {
-        (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
 /// One instance of a Co-Simulation FMU of the model `M`.
 pub struct ModelInstance<M: FmuModel> {
     sink: Option<Box<dyn LogSink>>,
@@ -845,49 +834,12 @@ impl<M: FmuModel> FmiInstance for ModelInstance<M> {
     }
 
     fn serialize_state(state: &Self::SavedState) -> Result<Vec<u8>, String> {
-        let mut bytes = M::STATE_MAGIC.to_vec();
-        bytes.extend_from_slice(M::instantiation_token().as_bytes());
-        let body = postcard::to_stdvec(state)
-            .map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
-        bytes.extend_from_slice(&body);
-        let sum = checksum(&bytes);
-        bytes.extend_from_slice(&sum.to_le_bytes());
-        Ok(bytes)
+        super::serialize_fmu_state(M::STATE_MAGIC, M::instantiation_token(), state)
     }
 
     fn deserialize_state(bytes: &[u8]) -> Result<Box<Self::SavedState>, String> {
-        let token = M::instantiation_token().as_bytes();
-        let header = M::STATE_MAGIC.len() + token.len();
-        if bytes.len() < header || &bytes[..M::STATE_MAGIC.len()] != M::STATE_MAGIC {
-            return Err(format!(
-                "{} bytes are not a serialized state of this FMU (wrong header)",
-                bytes.len()
-            ));
-        }
-        if &bytes[M::STATE_MAGIC.len()..header] != token {
-            return Err("the serialized state comes from a different build of this FMU (instantiation token differs)".into());
-        }
-        // Every byte counts: a truncated or altered state (a flipped bit in a value, the
-        // mode, a length) could otherwise decode into a different, valid-looking state.
-        let Some(end) = bytes
-            .len()
-            .checked_sub(CHECKSUM_LEN)
-            .filter(|&end| end >= header)
-        else {
-            return Err(format!(
-                "the serialized state is corrupt: {} bytes are too short (truncated)",
-                bytes.len()
-            ));
-        };
-        let stored = u64::from_le_bytes(bytes[end..].try_into().expect("8 bytes"));
-        if stored != checksum(&bytes[..end]) {
-            return Err(
-                "the serialized state is corrupt: its checksum does not match (truncated or altered)"
-                    .into(),
-            );
-        }
-        let core: ModelCore<M::State> = postcard::from_bytes(&bytes[header..end])
-            .map_err(|e| format!("the serialized state is corrupt: {e}"))?;
+        let core: ModelCore<M::State> =
+            super::deserialize_fmu_state(M::STATE_MAGIC, M::instantiation_token(), bytes)?;
         if core.values.len() != M::VARIABLES.len() {
             return Err("the serialized state has the wrong number of variables".into());
         }

@@ -8,6 +8,7 @@ mod calls;
 mod common;
 mod concurrency;
 mod faults;
+mod fmu_state;
 mod fuzz_api;
 mod memory;
 mod model_exchange;
