@@ -3,6 +3,7 @@
 //! C calls into these methods; every rule that both versions share lives here.
 
 use crate::excitation::Sweep;
+use crate::fmi::rules::{check_value, settable};
 use crate::input::{InputDerivatives, VelocitySource};
 use crate::logging::LogCategory;
 use crate::model::{known, ResponseJacobian, KNOWNS};
@@ -12,8 +13,8 @@ use crate::simulation::{
 };
 use crate::solver::{DormandPrince45, Rk4};
 use crate::variables::{
-    by_vr, derivative_output, is_state, Causality, ValueType, Var, Variability, Variable, STATES,
-    VARIABLES, VARIABLE_COUNT,
+    by_vr, derivative_output, is_state, Causality, ValueType, Var, Variable, STATES, VARIABLES,
+    VARIABLE_COUNT,
 };
 use serde::{Deserialize, Serialize};
 
@@ -1310,104 +1311,6 @@ const fn from_state_alone(var: Var) -> bool {
             | Var::EnergyDissipated
             | Var::EnergyBaseWork
     )
-}
-
-/// Whether `variable` may be set in `mode` (FMI 2.0 §4.2.4 conditions, which
-/// FMI 3.0 shares for this FMU's variables).
-fn settable(variable: &Variable, mode: Mode) -> Result<(), String> {
-    let allowed = match variable.causality {
-        // FMI 2.0 forbids inputs in Instantiated, but importers (fmpy, the
-        // Reference FMUs) set start values of inputs there; accepting it harms nothing.
-        Causality::Input => matches!(
-            mode,
-            Mode::Instantiated
-                | Mode::InitializationMode
-                | Mode::StepMode
-                | Mode::EventMode
-                | Mode::ContinuousTimeMode
-        ),
-        // Model Exchange: tunable parameters change at events only.
-        Causality::Parameter => match variable.variability {
-            Variability::Tunable => matches!(
-                mode,
-                Mode::Instantiated | Mode::InitializationMode | Mode::StepMode | Mode::EventMode
-            ),
-            _ => matches!(mode, Mode::Instantiated | Mode::InitializationMode),
-        },
-        Causality::Output | Causality::Local | Causality::Independent => {
-            return Err(format!(
-                "{} is {} and cannot be set",
-                variable.name,
-                match variable.causality {
-                    Causality::Output => "an output",
-                    Causality::Local => "a local variable",
-                    _ => "the independent variable",
-                }
-            ))
-        }
-    };
-    if allowed {
-        Ok(())
-    } else {
-        Err(format!(
-            "{} ({:?} {:?}) cannot be set in mode {mode:?}{}",
-            variable.name,
-            variable.variability,
-            variable.causality,
-            if variable.variability == Variability::Fixed {
-                ": fixed parameters can only be set before the end of initialization"
-            } else {
-                ""
-            }
-        ))
-    }
-}
-
-/// Checks one value against the variable's type and declared range.
-fn check_value(variable: &Variable, value: f64) -> Result<(), String> {
-    if !value.is_finite() {
-        return Err(format!(
-            "{} = {value} is not a finite number",
-            variable.name
-        ));
-    }
-    match variable.value_type {
-        ValueType::Enumeration(enumeration) => {
-            if !enumeration.items.iter().any(|(_, v, _)| *v as f64 == value) {
-                let items: Vec<String> = enumeration
-                    .items
-                    .iter()
-                    .map(|(n, v, _)| format!("{v} ({n})"))
-                    .collect();
-                return Err(format!(
-                    "{} = {value} is not a value of {} (allowed: {})",
-                    variable.name,
-                    enumeration.name,
-                    items.join(", ")
-                ));
-            }
-        }
-        ValueType::Boolean => {}
-        ValueType::Integer | ValueType::Real => {
-            if let Some(min) = variable.min {
-                if value < min {
-                    return Err(format!(
-                        "{} = {value} is below its minimum {min}",
-                        variable.name
-                    ));
-                }
-            }
-            if let Some(max) = variable.max {
-                if value > max {
-                    return Err(format!(
-                        "{} = {value} is above its maximum {max}",
-                        variable.name
-                    ));
-                }
-            }
-        }
-    }
-    Ok(())
 }
 
 fn check_inputs(inputs: &BaseInputs) -> Result<(), String> {

@@ -1002,3 +1002,5 @@ pub fn derivative_dependencies(derivative: Var) -> Vec<Var> {
 pub fn derivative_initial_dependencies(derivative: Var) -> Vec<Var> {
     initial_dependencies(derivative_output(derivative))
 }
+
+crate::fmi::rules::variable_rules_from_fields!(Variable);

@@ -22,6 +22,7 @@ pub mod ffi;
 pub mod fmi2;
 pub mod fmi3;
 pub mod model;
+pub mod rules;
 
 pub use crate::instance::{Access, DiscardPolicy, LogSink, Mode, ModeSet, Status, StepResult};
 use crate::logging::LogCategory;

@@ -10,6 +10,7 @@
 //! effect from the next step), inputs at any time before a step, and outputs
 //! are computed from the state and the inputs when read.
 
+use super::rules::{self, settable};
 use super::{Access, DiscardPolicy, FmiInstance, LogSink, Mode, ModeSet, Status, StepResult};
 use crate::logging::{LogCategory, LOG_ALL, LOG_CATEGORIES};
 use crate::variables::{Causality, ValueType, Variability};
@@ -128,42 +129,14 @@ impl ModelVariable {
         }
     }
 
-    /// Checks a value against the type and the declared range.
+    /// Checks a value against the type and the declared range (the rules of every model:
+    /// [`rules::check_value`]).
     pub fn check(&self, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!("{} = {value} is not a finite number", self.name));
-        }
-        match self.value_type {
-            ValueType::Boolean => {}
-            ValueType::Integer if value.fract() != 0.0 => {
-                return Err(format!("{} = {value} is not an integer", self.name));
-            }
-            ValueType::Enumeration(enumeration) => {
-                if !enumeration.items.iter().any(|(_, v, _)| *v as f64 == value) {
-                    return Err(format!(
-                        "{} = {value} is not a value of {}",
-                        self.name, enumeration.name
-                    ));
-                }
-            }
-            ValueType::Integer | ValueType::Real => {
-                if let Some(min) = self.min.filter(|min| value < *min) {
-                    return Err(format!(
-                        "{} = {value} is below its minimum {min}",
-                        self.name
-                    ));
-                }
-                if let Some(max) = self.max.filter(|max| value > *max) {
-                    return Err(format!(
-                        "{} = {value} is above its maximum {max}",
-                        self.name
-                    ));
-                }
-            }
-        }
-        Ok(())
+        rules::check_value(self, value)
     }
 }
+
+rules::variable_rules_from_fields!(ModelVariable);
 
 /// The token that ties a binary to its `modelDescription.xml`: a hash of
 /// what the binary's value handling depends on in `variables`, as a GUID
@@ -309,50 +282,6 @@ fn accepts(access: Access, value_type: ValueType) -> bool {
             | (Access::Int64, ValueType::Enumeration(_))
             | (Access::Boolean, ValueType::Boolean)
     )
-}
-
-/// Whether `variable` may be set in `mode` (FMI 2.0 §4.2.4 for Co-Simulation).
-fn settable(variable: &ModelVariable, mode: Mode) -> Result<(), String> {
-    let allowed = match (variable.causality, variable.variability) {
-        // As for the isolator: importers set input start values in Instantiated.
-        (Causality::Input, _) => matches!(
-            mode,
-            Mode::Instantiated | Mode::InitializationMode | Mode::StepMode
-        ),
-        (Causality::Parameter, Variability::Tunable) => matches!(
-            mode,
-            Mode::Instantiated | Mode::InitializationMode | Mode::StepMode
-        ),
-        (Causality::Parameter, _) => {
-            matches!(mode, Mode::Instantiated | Mode::InitializationMode)
-        }
-        _ => {
-            return Err(format!(
-                "{} is {} and cannot be set",
-                variable.name,
-                match variable.causality {
-                    Causality::Output => "an output",
-                    Causality::Local => "a local variable",
-                    _ => "the independent variable",
-                }
-            ))
-        }
-    };
-    if allowed {
-        Ok(())
-    } else {
-        Err(format!(
-            "{} ({:?} {:?}) cannot be set in mode {mode:?}{}",
-            variable.name,
-            variable.variability,
-            variable.causality,
-            if variable.variability == Variability::Fixed {
-                ": fixed parameters can only be set before the end of initialization"
-            } else {
-                ""
-            }
-        ))
-    }
 }
 
 impl<M: FmuModel> ModelInstance<M> {
