@@ -3,7 +3,7 @@
 //! C calls into these methods; every rule that both versions share lives here.
 
 use crate::excitation::Sweep;
-use crate::fmi::rules::{check_value, settable};
+use crate::fmi::rules::{check_communication_step, check_value, settable};
 use crate::input::{InputDerivatives, VelocitySource};
 use crate::logging::LogCategory;
 use crate::model::{known, ResponseJacobian, KNOWNS};
@@ -671,37 +671,10 @@ impl Instance {
             status: instance.fail(&message),
             last_successful_time: time,
         };
-        if !(step > 0.0 && step.is_finite()) {
-            return fail(
-                self,
-                format!("communication step size {step} must be finite and positive"),
-            );
-        }
-        if !current_time.is_finite() {
-            return fail(
-                self,
-                format!("communication point {current_time} is not finite"),
-            );
-        }
-        let tolerance = 1e-9 * time.abs().max(1.0);
-        if (current_time - time).abs() > tolerance {
-            return fail(
-                self,
-                format!("communication point {current_time} is not the FMU's current time {time}"),
-            );
-        }
-        let end = current_time + step;
-        if let Some(stop) = self.core.stop_time {
-            if end > stop + 1e-9 * stop.abs().max(1.0) {
-                return fail(
-                    self,
-                    format!("step to {end} goes past the stop time {stop}"),
-                );
-            }
-        }
-        if !(end > time) {
-            return fail(self, format!("step of {step} s from {time} does not advance time (too small for its magnitude)"));
-        }
+        let end = match check_communication_step(time, current_time, step, self.core.stop_time) {
+            Ok(end) => end,
+            Err(message) => return fail(self, message),
+        };
         if let Err(status) = self.take_inputs() {
             return StepResult {
                 status,

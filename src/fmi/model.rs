@@ -652,39 +652,11 @@ impl<M: FmuModel> FmiInstance for ModelInstance<M> {
             status: instance.fail(&message),
             last_successful_time: time,
         };
-        if !(step > 0.0 && step.is_finite()) {
-            return fail(
-                self,
-                format!("communication step size {step} must be finite and positive"),
-            );
-        }
-        if !current_time.is_finite() {
-            return fail(
-                self,
-                format!("communication point {current_time} is not finite"),
-            );
-        }
-        if (current_time - time).abs() > 1e-9 * time.abs().max(1.0) {
-            return fail(
-                self,
-                format!("communication point {current_time} is not the FMU's current time {time}"),
-            );
-        }
-        let end = current_time + step;
-        if let Some(stop) = self.core.stop_time {
-            if end > stop + 1e-9 * stop.abs().max(1.0) {
-                return fail(
-                    self,
-                    format!("step to {end} goes past the stop time {stop}"),
-                );
-            }
-        }
-        if !(end > time) {
-            return fail(
-                self,
-                format!("step of {step} s from {time} does not advance time (too small for its magnitude)"),
-            );
-        }
+        let end =
+            match rules::check_communication_step(time, current_time, step, self.core.stop_time) {
+                Ok(end) => end,
+                Err(message) => return fail(self, message),
+            };
         if let Err(message) = self.check_inputs() {
             return fail(self, message);
         }

@@ -108,6 +108,43 @@ pub fn check_value(variable: &impl VariableRules, value: f64) -> Result<(), Stri
     Ok(())
 }
 
+/// Checks a doStep's arguments against the FMU's current `time` and its `stop_time`
+/// (from setupExperiment / enterInitializationMode); returns the step's end.
+#[inline]
+pub fn check_communication_step(
+    time: f64,
+    current_time: f64,
+    step: f64,
+    stop_time: Option<f64>,
+) -> Result<f64, String> {
+    if !(step > 0.0 && step.is_finite()) {
+        return Err(format!(
+            "communication step size {step} must be finite and positive"
+        ));
+    }
+    if !current_time.is_finite() {
+        return Err(format!("communication point {current_time} is not finite"));
+    }
+    // The master's clock and the FMU's may differ by rounding: both add step sizes.
+    if (current_time - time).abs() > 1e-9 * time.abs().max(1.0) {
+        return Err(format!(
+            "communication point {current_time} is not the FMU's current time {time}"
+        ));
+    }
+    let end = current_time + step;
+    if let Some(stop) = stop_time {
+        if end > stop + 1e-9 * stop.abs().max(1.0) {
+            return Err(format!("step to {end} goes past the stop time {stop}"));
+        }
+    }
+    if !(end > time) {
+        return Err(format!(
+            "step of {step} s from {time} does not advance time (too small for its magnitude)"
+        ));
+    }
+    Ok(end)
+}
+
 /// Implements [`VariableRules`] for a table type with the fields `name`, `value_type`,
 /// `causality`, `variability`, `min` and `max`.
 macro_rules! variable_rules_from_fields {
