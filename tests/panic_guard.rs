@@ -3,8 +3,8 @@
 //! guard, and each must return Error (or NULL / its fallback), log "caught
 //! panic" and leave the process alive and the instance resettable.
 //!
-//! Run with `cargo build --release --features panic-hook -p coupled-isolator &&
-//! cargo test --release --features panic-hook --test panic_guard`
+//! Run with `cargo build --release --features panic-hook -p coupled-isolator --lib --test
+//! panic_guard && cargo test --release --features panic-hook --test panic_guard`
 //! (scripts/test.sh does).
 
 #![cfg(feature = "panic-hook")]
