@@ -148,13 +148,14 @@ pub trait FmiInstance: Sized + 'static {
     fn check_event_indicator_count(&mut self, _n: usize) -> Status {
         self.fail(NO_MODEL_EXCHANGE)
     }
-    /// Model Exchange: `d unknown / d known`, row-major.
+    /// Model Exchange: `d unknown / d known`, row-major. Also what the directional and
+    /// adjoint derivative calls ask for, so the default names the missing capability.
     fn partial_derivatives(
         &mut self,
         _unknowns: &[u32],
         _knowns: &[u32],
     ) -> Result<Vec<f64>, Status> {
-        Err(self.fail(NO_MODEL_EXCHANGE))
+        Err(self.fail(NO_PARTIAL_DERIVATIVES))
     }
 }
 
@@ -162,6 +163,11 @@ pub trait FmiInstance: Sized + 'static {
 /// calls on a Co-Simulation instance before they get here, so a model
 /// without Model Exchange never reaches them through the C API.
 const NO_MODEL_EXCHANGE: &str = "Model Exchange is not provided by this FMU";
+
+/// What the partial-derivative default says (the capability flags of FMI 2.0 / 3.0).
+const NO_PARTIAL_DERIVATIVES: &str =
+    "directional and adjoint derivatives are not provided by this \
+FMU (providesDirectionalDerivative(s) = false)";
 
 /// Bytes of the checksum that ends a serialized FMU state.
 const STATE_CHECKSUM_LEN: usize = 8;

@@ -72,7 +72,7 @@ use Kind::{Discards, NoStatus, Normal, Unsupported};
 use S::{Err, Failed, Init, Inst, Step, Term};
 
 const ME2: Kind = Unsupported("instantiated for Co-Simulation");
-const NO_DIRECTIONAL: Kind = Unsupported("Model Exchange is not provided by this FMU");
+const NO_DIRECTIONAL: Kind = Unsupported("directional and adjoint derivatives are not provided");
 const NO_INPUT_DERIVATIVES: Kind = Unsupported("canInterpolateInputs = false");
 const NO_OUTPUT_DERIVATIVES: Kind = Unsupported("maxOutputDerivativeOrder = 0");
 
