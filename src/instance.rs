@@ -3,7 +3,7 @@
 //! C calls into these methods; every rule that both versions share lives here.
 
 use crate::excitation::Sweep;
-use crate::fmi::rules::{check_communication_step, check_value, settable};
+use crate::fmi::rules::{check_communication_step, check_experiment, check_value, settable};
 use crate::input::{InputDerivatives, VelocitySource};
 use crate::logging::LogCategory;
 use crate::model::{known, ResponseJacobian, KNOWNS};
@@ -324,35 +324,15 @@ impl Instance {
 
     /// Switches debug logging. `categories` empty means all.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        if categories.is_empty() {
-            self.logging_on = on;
-            self.enabled_categories = if on { u32::MAX } else { 0 };
-            return Status::Ok;
+        match crate::logging::switch_debug_logging(
+            &mut self.logging_on,
+            &mut self.enabled_categories,
+            on,
+            categories,
+        ) {
+            Ok(()) => Status::Ok,
+            Err(message) => self.fail(&message),
         }
-        let mut mask = 0;
-        for name in categories {
-            if *name == crate::logging::LOG_ALL {
-                mask = u32::MAX;
-            } else if let Some(category) = LogCategory::from_name(name) {
-                mask |= category.bit();
-            } else {
-                let known: Vec<&str> = crate::logging::LOG_CATEGORIES
-                    .iter()
-                    .map(|(_, n, _)| *n)
-                    .collect();
-                return self.fail(&format!(
-                    "unknown log category \"{name}\" (known: {})",
-                    known.join(", ")
-                ));
-            }
-        }
-        if on {
-            self.logging_on = true;
-            self.enabled_categories |= mask;
-        } else {
-            self.enabled_categories &= !mask;
-        }
-        Status::Ok
     }
 
     /// Records the experiment setup (FMI 2.0 fmi2SetupExperiment; FMI 3.0 enter-initialization arguments).
@@ -362,15 +342,8 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Status {
-        if !start_time.is_finite() {
-            return self.fail(&format!("start time {start_time} is not finite"));
-        }
-        if let Some(stop) = stop_time {
-            if !(stop >= start_time) {
-                return self.fail(&format!(
-                    "stop time {stop} is before the start time {start_time}"
-                ));
-            }
+        if let Err(message) = check_experiment(start_time, stop_time) {
+            return self.fail(&message);
         }
         if let Some(tol) = tolerance {
             if !(tol > 0.0 && tol.is_finite()) {

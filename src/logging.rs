@@ -77,6 +77,43 @@ impl LogCategory {
     }
 }
 
+/// SetDebugLogging for any instance: `categories` empty switches every category on or off;
+/// named ones (or [`LOG_ALL`]) are added to or removed from `enabled`. An unknown name changes
+/// nothing and is the error message.
+pub fn switch_debug_logging(
+    logging_on: &mut bool,
+    enabled: &mut u32,
+    on: bool,
+    categories: &[&str],
+) -> Result<(), String> {
+    if categories.is_empty() {
+        *logging_on = on;
+        *enabled = if on { u32::MAX } else { 0 };
+        return Ok(());
+    }
+    let mut mask = 0;
+    for name in categories {
+        if *name == LOG_ALL {
+            mask = u32::MAX;
+        } else if let Some(category) = LogCategory::from_name(name) {
+            mask |= category.bit();
+        } else {
+            let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(_, n, _)| *n).collect();
+            return Err(format!(
+                "unknown log category \"{name}\" (known: {})",
+                known.join(", ")
+            ));
+        }
+    }
+    if on {
+        *logging_on = true;
+        *enabled |= mask;
+    } else {
+        *enabled &= !mask;
+    }
+    Ok(())
+}
+
 /// The model identifier: name of the shared library inside the FMUs.
 pub const MODEL_IDENTIFIER: &str = "CoupledIsolator";
 /// The model name.

@@ -12,7 +12,7 @@
 
 use super::rules::{self, settable};
 use super::{Access, DiscardPolicy, FmiInstance, LogSink, Mode, ModeSet, Status, StepResult};
-use crate::logging::{LogCategory, LOG_ALL, LOG_CATEGORIES};
+use crate::logging::LogCategory;
 use crate::variables::{Causality, ValueType, Variability};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
@@ -452,32 +452,15 @@ impl<M: FmuModel> FmiInstance for ModelInstance<M> {
     }
 
     fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        if categories.is_empty() {
-            self.logging_on = on;
-            self.enabled_categories = if on { u32::MAX } else { 0 };
-            return Status::Ok;
+        match crate::logging::switch_debug_logging(
+            &mut self.logging_on,
+            &mut self.enabled_categories,
+            on,
+            categories,
+        ) {
+            Ok(()) => Status::Ok,
+            Err(message) => self.fail(&message),
         }
-        let mut mask = 0;
-        for name in categories {
-            if *name == LOG_ALL {
-                mask = u32::MAX;
-            } else if let Some(category) = LogCategory::from_name(name) {
-                mask |= category.bit();
-            } else {
-                let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(_, n, _)| *n).collect();
-                return self.fail(&format!(
-                    "unknown log category \"{name}\" (known: {})",
-                    known.join(", ")
-                ));
-            }
-        }
-        if on {
-            self.logging_on = true;
-            self.enabled_categories |= mask;
-        } else {
-            self.enabled_categories &= !mask;
-        }
-        Status::Ok
     }
 
     fn setup_experiment(
@@ -486,15 +469,8 @@ impl<M: FmuModel> FmiInstance for ModelInstance<M> {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Status {
-        if !start_time.is_finite() {
-            return self.fail(&format!("start time {start_time} is not finite"));
-        }
-        if let Some(stop) = stop_time {
-            if !(stop >= start_time) {
-                return self.fail(&format!(
-                    "stop time {stop} is before the start time {start_time}"
-                ));
-            }
+        if let Err(message) = rules::check_experiment(start_time, stop_time) {
+            return self.fail(&message);
         }
         self.core.start_time = start_time;
         self.core.stop_time = stop_time;

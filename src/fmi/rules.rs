@@ -108,6 +108,21 @@ pub fn check_value(variable: &impl VariableRules, value: f64) -> Result<(), Stri
     Ok(())
 }
 
+/// Checks the experiment a master sets up: a finite start, a stop not before it.
+pub fn check_experiment(start_time: f64, stop_time: Option<f64>) -> Result<(), String> {
+    if !start_time.is_finite() {
+        return Err(format!("start time {start_time} is not finite"));
+    }
+    if let Some(stop) = stop_time {
+        if !(stop >= start_time) {
+            return Err(format!(
+                "stop time {stop} is before the start time {start_time}"
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Checks a doStep's arguments against the FMU's current `time` and its `stop_time`
 /// (from setupExperiment / enterInitializationMode); returns the step's end.
 #[inline]
