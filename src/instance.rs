@@ -969,9 +969,9 @@ impl Instance {
         put(Var::EnergyKinetic, evaluation.kinetic_energy);
         put(Var::EnergyDissipated, evaluation.dissipated_energy);
         put(Var::EnergyBaseWork, evaluation.base_work);
-        for (leg, angles) in r.elastic.legs.iter().enumerate() {
+        for (leg, angles) in r.elastic.angles.iter().enumerate() {
             for hinge in 0..3 {
-                values[Var::Leg1Alpha.index() + 3 * leg + hinge] = angles.angles[hinge];
+                values[Var::Leg1Alpha.index() + 3 * leg + hinge] = angles[hinge];
             }
         }
         self.core.outputs_current = true;

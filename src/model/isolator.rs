@@ -41,6 +41,18 @@ pub struct Elastic {
     pub legs: [LegAngles; 4],
 }
 
+/// The elastic part of one evaluation: [`Elastic`] without the angles'
+/// gradients, which the equations of motion use but do not keep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElasticState {
+    /// `V(q)`, J.
+    pub energy: f64,
+    /// `dV/dq`: N, N, N·m.
+    pub gradient: [f64; 3],
+    /// `(alpha, beta, gamma)` of the four legs, rad.
+    pub angles: [[f64; 3]; 4],
+}
+
 /// Everything the equations of motion give at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Response {
@@ -49,7 +61,7 @@ pub struct Response {
     /// Relative velocity `dq/dt` in the base frame.
     pub relative_velocity: [f64; 3],
     /// Elastic state at `q`.
-    pub elastic: Elastic,
+    pub elastic: ElasticState,
     /// Generalised force `Q = -dV/dq - C(q) dq/dt` in the base frame (N, N, N·m).
     pub generalised_force: [f64; 3],
     /// Force `F` (inertial frame) and torque the legs put on the platform.
@@ -74,7 +86,7 @@ struct LegForces {
     base_trig: (f64, f64),
     q: Pose,
     q_dot: [f64; 3],
-    elastic: Elastic,
+    elastic: ElasticState,
     force: [f64; 3],
     dissipation_power: f64,
 }
@@ -463,24 +475,72 @@ impl Isolator {
         let base_trig = base.pose[2].sin_cos();
         let q = self.relative_pose_turned(&platform.pose, &base.pose, base_trig);
         let q_dot = self.relative_velocity_turned(&q, platform, base, base_trig);
-        let elastic = self.elastic(q)?;
+        let mechanism = &self.mechanism;
+        mechanism.check_pose(q)?;
+        let trig = PitchTrig::new(q[2]);
+        let stiffness = &parameters.hinge_stiffness;
+        let damping = &parameters.hinge_damping;
+        let rest = &mechanism.rest_angles;
+        let mut energy = 0.0;
+        let mut elastic_gradient = [0.0; 3];
+        let mut damping_force = [0.0; 3];
+        let mut dissipation_power = 0.0;
+        let mut angles = [[0.0; 3]; 4];
+        let tips = mechanism.leg_tips(q, trig)?;
+        for (index, (leg_angles, tip)) in angles.iter_mut().zip(&tips).enumerate() {
+            // The hinge moments are summed at the platform hinge P, in the
+            // leg's frame, and taken to q once: with gamma = 2 pi + s qt -
+            // alpha - beta, sum_j M_j grad_q(angle_j) = (dP/dq)ᵀ [(M_a - M_g)
+            // grad_P alpha + (M_b - M_g) grad_P beta] + s M_g e_t. The same
+            // forces as summing each hinge's gradient in q, in fewer operations.
+            let geometry = &mechanism.legs[index];
+            let tip_velocity = geometry.tip_velocity(trig, &q_dot);
+            let alpha_rate =
+                tip.alpha_gradient[0] * tip_velocity[0] + tip.alpha_gradient[1] * tip_velocity[1];
+            let beta_rate =
+                tip.beta_gradient[0] * tip_velocity[0] + tip.beta_gradient[1] * tip_velocity[1];
+            let rates = [
+                alpha_rate,
+                beta_rate,
+                geometry.mirror * q_dot[2] - alpha_rate - beta_rate,
+            ];
+            let mut elastic_moment = [0.0; 3];
+            let mut damping_moment = [0.0; 3];
+            for hinge in 0..3 {
+                let deflection = tip.angles[hinge] - rest[hinge];
+                elastic_moment[hinge] = stiffness[hinge] * deflection;
+                energy += 0.5 * elastic_moment[hinge] * deflection;
+                damping_moment[hinge] = damping[hinge] * rates[hinge];
+                dissipation_power += damping_moment[hinge] * rates[hinge];
+            }
+            for (total, moment) in [
+                (&mut elastic_gradient, elastic_moment),
+                (&mut damping_force, damping_moment),
+            ] {
+                let at_tip = [
+                    (moment[0] - moment[2]) * tip.alpha_gradient[0]
+                        + (moment[1] - moment[2]) * tip.beta_gradient[0],
+                    (moment[0] - moment[2]) * tip.alpha_gradient[1]
+                        + (moment[1] - moment[2]) * tip.beta_gradient[1],
+                ];
+                let generalised = geometry.tip_jacobian_transposed(trig, at_tip);
+                total[0] += generalised[0];
+                total[1] += generalised[1];
+                total[2] += generalised[2] + geometry.mirror * moment[2];
+            }
+            *leg_angles = tip.angles;
+        }
+        let elastic = ElasticState {
+            energy,
+            gradient: elastic_gradient,
+            angles,
+        };
 
         let mut force = [
-            -elastic.gradient[0],
-            -elastic.gradient[1],
-            -elastic.gradient[2],
+            -elastic_gradient[0] - damping_force[0],
+            -elastic_gradient[1] - damping_force[1],
+            -elastic_gradient[2] - damping_force[2],
         ];
-        let mut dissipation_power = 0.0;
-        for leg in &elastic.legs {
-            for hinge in 0..3 {
-                let rate = dot3(&leg.gradient[hinge], &q_dot);
-                let moment = parameters.hinge_damping[hinge] * rate;
-                dissipation_power += moment * rate;
-                for (axis, value) in force.iter_mut().enumerate() {
-                    *value -= moment * leg.gradient[hinge][axis];
-                }
-            }
-        }
         for axis in 0..3 {
             let damper_force = parameters.generalised_damping[axis] * q_dot[axis];
             force[axis] -= damper_force;

@@ -227,8 +227,8 @@ impl Isolator {
             out[3..6].copy_from_slice(&response.platform_wrench);
             out[6..9].copy_from_slice(&response.platform_acceleration);
             out[9..12].copy_from_slice(&response.base_load);
-            for (leg, angles) in response.elastic.legs.iter().enumerate() {
-                out[12 + 3 * leg..15 + 3 * leg].copy_from_slice(&angles.angles);
+            for (leg, angles) in response.elastic.angles.iter().enumerate() {
+                out[12 + 3 * leg..15 + 3 * leg].copy_from_slice(angles);
             }
             out[24] = response.elastic.energy;
             out[25] = response.rod_kinetic_energy;

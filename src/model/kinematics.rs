@@ -115,6 +115,41 @@ pub struct LegAngles {
     pub gradient: Matrix3,
 }
 
+/// One leg's hinge angles and the gradients of `alpha` and `beta` with
+/// respect to its platform hinge `P` (in the leg's mirrored frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegTip {
+    /// `(alpha, beta, gamma)`, rad.
+    pub angles: [f64; 3],
+    /// `d alpha / dP`, rad/m.
+    pub alpha_gradient: [f64; 2],
+    /// `d beta / dP`, rad/m.
+    pub beta_gradient: [f64; 2],
+}
+
+impl LegGeometry {
+    /// `dP/dq · q̇`: the velocity of the leg's platform hinge in its frame.
+    /// With `P = (s (qx + r cos qt - a), H + qy + r sin qt)`,
+    /// `dP/dq = [[s, 0, -s r sin qt], [0, 1, r cos qt]]`.
+    #[inline]
+    pub fn tip_velocity(&self, trig: PitchTrig, q_dot: &[f64; 3]) -> [f64; 2] {
+        let r = self.platform_hinge_x;
+        [
+            self.mirror * (q_dot[0] - r * trig.sin * q_dot[2]),
+            q_dot[1] + r * trig.cos * q_dot[2],
+        ]
+    }
+
+    /// `(dP/dq)ᵀ g`: a generalised force from a force `g` at the platform
+    /// hinge in the leg's frame.
+    #[inline]
+    pub fn tip_jacobian_transposed(&self, trig: PitchTrig, g: [f64; 2]) -> [f64; 3] {
+        let r = self.platform_hinge_x;
+        let s = self.mirror;
+        [s * g[0], g[1], r * (trig.cos * g[1] - s * trig.sin * g[0])]
+    }
+}
+
 /// Sine and cosine of the relative pitch, shared by all legs.
 #[derive(Debug, Clone, Copy)]
 pub struct PitchTrig {
@@ -133,6 +168,13 @@ impl PitchTrig {
     }
 }
 
+/// `1 / (2 l1 l2)` and `1 / (2 l1)`: the divisions all legs share.
+#[derive(Debug, Clone, Copy)]
+struct RodScales {
+    half_inverse_l1_l2: f64,
+    half_inverse_l1: f64,
+}
+
 /// Intermediate values of one leg's closed form, kept for the second derivatives.
 #[derive(Debug, Clone, Copy)]
 struct LegSolution {
@@ -142,10 +184,14 @@ struct LegSolution {
     distance_squared: f64,
     /// `|P|`.
     distance: f64,
+    /// `1 / |P|`.
+    inverse_distance: f64,
     /// `cos beta`.
     cos_beta: f64,
     /// `sin beta = sqrt(1 - cos² beta)`.
     sin_beta: f64,
+    /// `1 / sin beta`.
+    inverse_sin_beta: f64,
     /// Cosine of the angle between `P` and rod 1 (`w` in the docs below).
     cos_psi: f64,
     /// Its sine.
@@ -246,8 +292,23 @@ impl Mechanism {
         Ok(())
     }
 
+    /// `1 / (2 l1 l2)` and `1 / (2 l1)`, once for all legs of one evaluation.
     #[inline]
-    fn solve_leg(&self, index: usize, q: Pose, trig: PitchTrig) -> Result<LegSolution, RangeError> {
+    fn rod_scales(&self) -> RodScales {
+        RodScales {
+            half_inverse_l1_l2: 0.5 / (self.rod1_length * self.rod2_length),
+            half_inverse_l1: 0.5 / self.rod1_length,
+        }
+    }
+
+    #[inline]
+    fn solve_leg(
+        &self,
+        index: usize,
+        q: Pose,
+        trig: PitchTrig,
+        scales: RodScales,
+    ) -> Result<LegSolution, RangeError> {
         let leg = &self.legs[index];
         let (l1, l2) = (self.rod1_length, self.rod2_length);
         let r = leg.platform_hinge_x;
@@ -266,15 +327,12 @@ impl Mechanism {
                 span,
             });
         }
-        let cos_beta = (l1 * l1 + l2 * l2 - distance_squared) / (2.0 * l1 * l2);
-        let cos_psi = (l1 * l1 + distance_squared - l2 * l2) / (2.0 * l1 * distance);
-        // Inside the open span both cosines are strictly inside (-1, 1) in exact
+        let cos_beta = (l1 * l1 + l2 * l2 - distance_squared) * scales.half_inverse_l1_l2;
+        // Inside the open span the cosine is strictly inside (-1, 1) in exact
         // arithmetic; clamp against rounding at the very edge.
         let cos_beta = cos_beta.clamp(-1.0, 1.0);
-        let cos_psi = cos_psi.clamp(-1.0, 1.0);
         let sin_beta = (1.0 - cos_beta * cos_beta).sqrt();
-        let sin_psi = (1.0 - cos_psi * cos_psi).sqrt();
-        if !(sin_beta > 0.0 && sin_psi > 0.0) {
+        if !(sin_beta > 0.0) {
             return Err(RangeError::LegCannotClose {
                 leg: index + 1,
                 pose: q,
@@ -282,12 +340,21 @@ impl Mechanism {
                 span,
             });
         }
+        // The one division of the leg: 1 / D and 1 / sin beta from 1 / (D sin beta).
+        let inverse_product = 1.0 / (distance * sin_beta);
+        let inverse_distance = inverse_product * sin_beta;
+        let inverse_sin_beta = inverse_product * distance;
+        let cos_psi =
+            ((l1 * l1 + distance_squared - l2 * l2) * scales.half_inverse_l1 * inverse_distance)
+                .clamp(-1.0, 1.0);
+        // Law of sines in the triangle of the two rods and P: sin psi / l2 = sin beta / D
+        // (psi is opposite rod 2, beta opposite P); positive with sin beta.
+        let sin_psi = l2 * sin_beta * inverse_distance;
         let beta = cos_beta.acos();
         // alpha = atan2(Py, Px) + psi. By the angle-addition formulas its cosine
         // and sine are known without the atan2; where rod 1 points upwards
         // (sin alpha > 0, all of the mechanism's working range) acos gives it
         // at a quarter of glibc atan2's cost.
-        let inverse_distance = 1.0 / distance;
         let cos_alpha = (px * cos_psi - py * sin_psi) * inverse_distance;
         let sin_alpha = (py * cos_psi + px * sin_psi) * inverse_distance;
         let alpha = if sin_alpha > 0.0 {
@@ -300,8 +367,10 @@ impl Mechanism {
             tip: [px, py],
             distance_squared,
             distance,
+            inverse_distance,
             cos_beta,
             sin_beta,
+            inverse_sin_beta,
             cos_psi,
             sin_psi,
             tip_jacobian: [[s, 0.0, -s * r * trig.sin], [0.0, 1.0, r * trig.cos]],
@@ -311,18 +380,51 @@ impl Mechanism {
 
     /// Gradients of `(alpha, beta)` with respect to the tip `P`.
     #[inline]
-    fn tip_gradients(&self, leg: &LegSolution) -> ([f64; 2], [f64; 2]) {
+    fn tip_gradients(&self, leg: &LegSolution, scales: RodScales) -> ([f64; 2], [f64; 2]) {
         let (l1, l2) = (self.rod1_length, self.rod2_length);
         let [px, py] = leg.tip;
         let d2 = leg.distance_squared;
+        let inverse_d2 = leg.inverse_distance * leg.inverse_distance;
         // beta = acos(u), u = (l1² + l2² - D²) / (2 l1 l2): d beta/dP = P / (l1 l2 sin beta).
-        let beta_scale = 1.0 / (l1 * l2 * leg.sin_beta);
+        let beta_scale = 2.0 * scales.half_inverse_l1_l2 * leg.inverse_sin_beta;
         let grad_beta = [px * beta_scale, py * beta_scale];
-        // alpha = atan2(Py, Px) + acos(w), w = (l1² + D² - l2²) / (2 l1 D).
-        let dw_dd = (d2 - l1 * l1 + l2 * l2) / (2.0 * l1 * d2);
-        let psi_scale = -dw_dd / (leg.sin_psi * leg.distance);
-        let grad_alpha = [-py / d2 + psi_scale * px, px / d2 + psi_scale * py];
+        // alpha = atan2(Py, Px) + acos(w), w = (l1² + D² - l2²) / (2 l1 D):
+        // d alpha/dP = (-Py, Px) / D² - (dw/dD) P / (D sin psi), with
+        // dw/dD = (D² - l1² + l2²) / (2 l1 D²) and D sin psi = l2 sin beta.
+        let psi_scale = -(d2 - l1 * l1 + l2 * l2)
+            * inverse_d2
+            * scales.half_inverse_l1_l2
+            * leg.inverse_sin_beta;
+        let grad_alpha = [
+            -py * inverse_d2 + psi_scale * px,
+            px * inverse_d2 + psi_scale * py,
+        ];
         (grad_alpha, grad_beta)
+    }
+
+    /// The hinge angles of the four legs and the gradients of `alpha` and
+    /// `beta` with respect to each leg's platform hinge `P`: what the
+    /// equations of motion need, without the chain rule to `q` (the caller
+    /// applies `dP/dq` once to the sum of a leg's hinge moments, see
+    /// [`LegGeometry::tip_jacobian_transposed`]).
+    #[inline]
+    pub fn leg_tips(&self, q: Pose, trig: PitchTrig) -> Result<[LegTip; 4], RangeError> {
+        let scales = self.rod_scales();
+        let mut tips = [LegTip {
+            angles: [0.0; 3],
+            alpha_gradient: [0.0; 2],
+            beta_gradient: [0.0; 2],
+        }; 4];
+        for (index, tip) in tips.iter_mut().enumerate() {
+            let leg = self.solve_leg(index, q, trig, scales)?;
+            let (alpha_gradient, beta_gradient) = self.tip_gradients(&leg, scales);
+            *tip = LegTip {
+                angles: leg.angles,
+                alpha_gradient,
+                beta_gradient,
+            };
+        }
+        Ok(tips)
     }
 
     /// The hinge angles of leg `index` (0-based) and their gradients in `q`.
@@ -333,13 +435,19 @@ impl Mechanism {
         q: Pose,
         trig: PitchTrig,
     ) -> Result<LegAngles, RangeError> {
-        let leg = self.solve_leg(index, q, trig)?;
-        Ok(self.angles_and_gradients(index, &leg))
+        let scales = self.rod_scales();
+        let leg = self.solve_leg(index, q, trig, scales)?;
+        Ok(self.angles_and_gradients(index, &leg, scales))
     }
 
     #[inline]
-    fn angles_and_gradients(&self, index: usize, leg: &LegSolution) -> LegAngles {
-        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(leg);
+    fn angles_and_gradients(
+        &self,
+        index: usize,
+        leg: &LegSolution,
+        scales: RodScales,
+    ) -> LegAngles {
+        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(leg, scales);
         let jac = &leg.tip_jacobian;
         let mut gradient = [[0.0; 3]; 3];
         for k in 0..3 {
@@ -364,9 +472,10 @@ impl Mechanism {
         q: Pose,
         trig: PitchTrig,
     ) -> Result<(LegAngles, [Matrix3; 3]), RangeError> {
-        let leg = self.solve_leg(index, q, trig)?;
-        let first = self.angles_and_gradients(index, &leg);
-        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(&leg);
+        let scales = self.rod_scales();
+        let leg = self.solve_leg(index, q, trig, scales)?;
+        let first = self.angles_and_gradients(index, &leg, scales);
+        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(&leg, scales);
         let (l1, l2) = (self.rod1_length, self.rod2_length);
         let [px, py] = leg.tip;
         let d2 = leg.distance_squared;

@@ -9,7 +9,8 @@ mod params;
 
 pub use inertia::{rod_dynamics, rod_momentum_rate, rod_weight, RodDynamics, RodMasses, Rods};
 pub use isolator::{
-    BaseMotion, Elastic, Equilibrium, EquilibriumError, Isolator, PlatformState, Response,
+    BaseMotion, Elastic, ElasticState, Equilibrium, EquilibriumError, Isolator, PlatformState,
+    Response,
 };
 pub use jacobian::{known, ResponseJacobian, Rows, KNOWNS};
 pub use kinematics::{LegAngles, LegGeometry, Matrix3, Mechanism, PitchTrig, Pose, RangeError};

@@ -365,6 +365,92 @@ fn respond_balances_power_and_passes_the_opposite_wrench_to_the_base() {
     assert_eq!(r.base_load[1], -r.platform_wrench[1]);
 }
 
+/// `respond` sums each leg's hinge moments at its platform hinge and maps
+/// them to `q` once; here the same forces the long way, hinge by hinge with
+/// the angle gradients in `q` of [`Isolator::elastic`]: `Q = -dV/dq - sum c_j
+/// (grad_j · q̇) grad_j - C_g q̇`.
+#[test]
+fn respond_gives_the_forces_of_each_hinge_gradient_summed_in_q() {
+    let model = Isolator::new(Parameters {
+        hinge_damping: [2e-3, 3e-3, 5e-3],
+        generalised_damping: [0.4, 0.3, 1e-3],
+        ..Parameters::default()
+    })
+    .unwrap();
+    let mut random = Lcg(11);
+    for _ in 0..200 {
+        let base = BaseMotion {
+            pose: [
+                random.uniform(-1e-3, 1e-3),
+                random.uniform(-1e-3, 1e-3),
+                random.uniform(-0.05, 0.05),
+            ],
+            velocity: [
+                random.uniform(-0.05, 0.05),
+                random.uniform(-0.05, 0.05),
+                random.uniform(-1.0, 1.0),
+            ],
+            acceleration: [0.0; 3],
+        };
+        let q = random.pose();
+        let q_dot = [
+            random.uniform(-0.05, 0.05),
+            random.uniform(-0.05, 0.05),
+            random.uniform(-1.0, 1.0),
+        ];
+        let platform = PlatformState {
+            pose: model.absolute_pose(&q, &base.pose),
+            velocity: model.absolute_velocity(&q, &q_dot, &base),
+        };
+        let r = model.respond(&platform, &base).unwrap();
+        // q and q̇ come back through the base transformation: use what respond used.
+        let (q, q_dot) = (r.relative_pose, r.relative_velocity);
+        let elastic = model.elastic(q).unwrap();
+        let mut force = elastic.gradient.map(|g| -g);
+        let mut dissipation = 0.0;
+        for leg in &elastic.legs {
+            for hinge in 0..3 {
+                let gradient = &leg.gradient[hinge];
+                let rate: f64 = (0..3).map(|k| gradient[k] * q_dot[k]).sum();
+                let moment = model.parameters.hinge_damping[hinge] * rate;
+                dissipation += moment * rate;
+                for axis in 0..3 {
+                    force[axis] -= moment * gradient[axis];
+                }
+            }
+        }
+        for axis in 0..3 {
+            let damper = model.parameters.generalised_damping[axis] * q_dot[axis];
+            force[axis] -= damper;
+            dissipation += damper * q_dot[axis];
+        }
+        let scale = [11.0, 11.0, 0.05];
+        for axis in 0..3 {
+            let error = (r.generalised_force[axis] - force[axis]).abs();
+            assert!(
+                error <= 1e-13 * scale[axis],
+                "axis {axis}: {} against {}, difference {error:.3e}",
+                r.generalised_force[axis],
+                force[axis]
+            );
+            let error = (r.elastic.gradient[axis] - elastic.gradient[axis]).abs();
+            assert!(
+                error <= 1e-13 * scale[axis],
+                "dV/dq axis {axis}: {error:.3e}"
+            );
+        }
+        assert!(
+            (r.dissipation_power - dissipation).abs() <= 1e-13 * dissipation.abs().max(1e-6),
+            "dissipation {} against {dissipation}",
+            r.dissipation_power
+        );
+        assert!((r.elastic.energy - elastic.energy).abs() <= 1e-15 * elastic.energy.max(1e-3));
+        for (leg, angles) in elastic.legs.iter().enumerate() {
+            assert_eq!(r.elastic.angles[leg], angles.angles);
+        }
+    }
+}
+
 #[test]
 fn out_of_range_poses_are_errors_naming_the_leg() {
     let model = isolator();
@@ -492,8 +578,8 @@ fn jacobian_values(model: &Isolator, z: &[f64; KNOWNS]) -> Vec<f64> {
     values.extend_from_slice(&r.platform_wrench);
     values.extend_from_slice(&r.base_load);
     values.extend_from_slice(&r.relative_pose);
-    for leg in &r.elastic.legs {
-        values.extend_from_slice(&leg.angles);
+    for angles in &r.elastic.angles {
+        values.extend_from_slice(angles);
     }
     values.push(r.elastic.energy);
     values
