@@ -20,6 +20,7 @@
 
 use super::isolator::BaseMotion;
 use super::kinematics::{Matrix3, Mechanism, PitchTrig, Pose, RangeError};
+use super::trig;
 
 /// The masses of the two rods of every leg, kg.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -235,7 +236,7 @@ impl Rods {
     pub fn dynamics(&self, gravity: f64, base: &BaseMotion) -> RodDynamics {
         let qdot = self.qdot;
         let mut result = RodDynamics::default();
-        let (sin_ts, cos_ts) = base.pose[2].sin_cos();
+        let (sin_ts, cos_ts) = trig::sin_cos(base.pose[2]);
         let omega = base.velocity[2];
         let omega_rate = base.acceleration[2];
         // Base acceleration and gravity seen in the base frame: Rᵀ (s̈ + g e_y).
@@ -296,7 +297,7 @@ impl Rods {
         qddot: &[f64; 3],
         base: &BaseMotion,
     ) -> ([f64; 2], f64) {
-        let (sin_ts, cos_ts) = base.pose[2].sin_cos();
+        let (sin_ts, cos_ts) = trig::sin_cos(base.pose[2]);
         let omega = base.velocity[2];
         let omega_rate = base.acceleration[2];
         let mut force = [0.0; 2];
@@ -357,7 +358,7 @@ pub fn rod_weight(
     q: Pose,
     base_pitch: f64,
 ) -> Result<([f64; 3], Matrix3), RangeError> {
-    let (sin_ts, cos_ts) = base_pitch.sin_cos();
+    let (sin_ts, cos_ts) = trig::sin_cos(base_pitch);
     // The height of a point b of the base frame is (R b)_y = sin ts b_x + cos ts b_y.
     let height_curvature = |direction: [f64; 3]| -> Result<f64, RangeError> {
         let points = rods(mechanism, masses, q, direction)?;
@@ -406,7 +407,7 @@ pub(crate) fn rod_positions(
     base_pose: [f64; 3],
 ) -> Result<Vec<([f64; 2], f64)>, RangeError> {
     let trig = PitchTrig::new(q[2]);
-    let (sin_ts, cos_ts) = base_pose[2].sin_cos();
+    let (sin_ts, cos_ts) = trig::sin_cos(base_pose[2]);
     let l1 = mechanism.rod1_length;
     let mut out = Vec::new();
     for (index, leg) in mechanism.legs.iter().enumerate() {

@@ -4,6 +4,7 @@
 use super::inertia::{rod_weight, RodDynamics, Rods};
 use super::kinematics::{LegAngles, Matrix3, Mechanism, PitchTrig, Pose, RangeError};
 use super::params::{ParameterError, Parameters};
+use super::trig;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -198,7 +199,7 @@ impl Isolator {
     /// Relative pose `q` from the absolute platform pose and the base pose (`MODEL.md` §2).
     #[inline]
     pub fn relative_pose(&self, platform_pose: &[f64; 3], base_pose: &[f64; 3]) -> Pose {
-        self.relative_pose_turned(platform_pose, base_pose, base_pose[2].sin_cos())
+        self.relative_pose_turned(platform_pose, base_pose, trig::sin_cos(base_pose[2]))
     }
 
     /// [`Self::relative_pose`] with `(sin ts, cos ts)` already known.
@@ -223,7 +224,7 @@ impl Isolator {
     #[inline]
     pub fn absolute_pose(&self, relative_pose: &Pose, base_pose: &[f64; 3]) -> [f64; 3] {
         let height = self.mechanism.height;
-        let (sin_base, cos_base) = base_pose[2].sin_cos();
+        let (sin_base, cos_base) = trig::sin_cos(base_pose[2]);
         let bx = relative_pose[0];
         let by = relative_pose[1] + height;
         [
@@ -243,7 +244,7 @@ impl Isolator {
         base: &BaseMotion,
     ) -> [f64; 3] {
         let height = self.mechanism.height;
-        let (sin_base, cos_base) = base.pose[2].sin_cos();
+        let (sin_base, cos_base) = trig::sin_cos(base.pose[2]);
         let omega = base.velocity[2];
         // Invert q̇x = c dVx + s dVy + w (qy + H), q̇y = -s dVx + c dVy - w qx.
         let ax = relative_velocity[0] - omega * (relative_pose[1] + height);
@@ -388,7 +389,7 @@ impl Isolator {
         platform: &PlatformState,
         base: &BaseMotion,
     ) -> [f64; 3] {
-        self.relative_velocity_turned(relative_pose, platform, base, base.pose[2].sin_cos())
+        self.relative_velocity_turned(relative_pose, platform, base, trig::sin_cos(base.pose[2]))
     }
 
     /// [`Self::relative_velocity`] with `(sin ts, cos ts)` already known.
@@ -472,7 +473,7 @@ impl Isolator {
     ) -> Result<LegForces, RangeError> {
         let parameters = &self.parameters;
         // The base pitch's sine and cosine serve the pose, the velocity and the force rotation.
-        let base_trig = base.pose[2].sin_cos();
+        let base_trig = trig::sin_cos(base.pose[2]);
         let q = self.relative_pose_turned(&platform.pose, &base.pose, base_trig);
         let q_dot = self.relative_velocity_turned(&q, platform, base, base_trig);
         let mechanism = &self.mechanism;
@@ -663,7 +664,7 @@ impl Isolator {
     /// `dV/dq = R(-ts) (0, -m g)` by Newton's method from `qy = -h0/2`.
     pub fn static_equilibrium(&self, base_pitch: f64) -> Result<Equilibrium, EquilibriumError> {
         let weight = self.parameters.mass * self.parameters.gravity;
-        let (sin_base, cos_base) = base_pitch.sin_cos();
+        let (sin_base, cos_base) = trig::sin_cos(base_pitch);
         // Gravity (0, -m g) in the base frame.
         let load = [-sin_base * weight, -cos_base * weight, 0.0];
         let masses = self.parameters.rod_masses();

@@ -11,6 +11,7 @@
 
 use super::isolator::{BaseMotion, Isolator, PlatformState, Response};
 use super::kinematics::{PitchTrig, RangeError};
+use super::trig;
 
 /// Number of knowns.
 pub const KNOWNS: usize = 12;
@@ -68,7 +69,7 @@ impl Isolator {
         let height = self.mechanism.height;
         let q = response.relative_pose;
         let q_dot = response.relative_velocity;
-        let (s, c) = base.pose[2].sin_cos();
+        let (s, c) = trig::sin_cos(base.pose[2]);
         let dx = platform.pose[0] - base.pose[0];
         let dy = height + platform.pose[1] - base.pose[1];
         let dvx = platform.velocity[0] - base.velocity[0];

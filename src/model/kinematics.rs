@@ -163,7 +163,7 @@ impl PitchTrig {
     /// Evaluates both once.
     #[inline]
     pub fn new(pitch: f64) -> Self {
-        let (sin, cos) = pitch.sin_cos();
+        let (sin, cos) = super::trig::sin_cos(pitch);
         Self { sin, cos }
     }
 }

@@ -6,6 +6,7 @@ mod isolator;
 mod jacobian;
 mod kinematics;
 mod params;
+pub mod trig;
 
 pub use inertia::{rod_dynamics, rod_momentum_rate, rod_weight, RodDynamics, RodMasses, Rods};
 pub use isolator::{
