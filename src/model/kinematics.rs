@@ -409,19 +409,80 @@ impl Mechanism {
     /// [`LegGeometry::tip_jacobian_transposed`]).
     #[inline]
     pub fn leg_tips(&self, q: Pose, trig: PitchTrig) -> Result<[LegTip; 4], RangeError> {
+        // The closed form of `solve_leg` and `tip_gradients`, operation for
+        // operation (the same bits), but stage by stage for all four legs:
+        // the legs' long dependency chains (two square roots, a division, two
+        // acos) then overlap instead of queueing behind each other. Where any
+        // leg cannot close, the leg-by-leg form finds and names the first.
         let scales = self.rod_scales();
+        let (l1, l2) = (self.rod1_length, self.rod2_length);
+        let span = self.span();
+        let mut px = [0.0; 4];
+        let mut py = [0.0; 4];
+        let mut d2 = [0.0; 4];
+        let mut distance = [0.0; 4];
+        let mut cos_beta = [0.0; 4];
+        let mut sin_beta = [0.0; 4];
+        let mut closes = true;
+        for i in 0..4 {
+            let leg = &self.legs[i];
+            let r = leg.platform_hinge_x;
+            px[i] = leg.mirror * (q[0] + r * trig.cos - leg.base_hinge_x);
+            py[i] = self.height + q[1] + r * trig.sin;
+            d2[i] = px[i] * px[i] + py[i] * py[i];
+            distance[i] = d2[i].sqrt();
+            closes &= distance[i] > span.0 && distance[i] < span.1;
+            cos_beta[i] =
+                ((l1 * l1 + l2 * l2 - d2[i]) * scales.half_inverse_l1_l2).clamp(-1.0, 1.0);
+            sin_beta[i] = (1.0 - cos_beta[i] * cos_beta[i]).sqrt();
+            closes &= sin_beta[i] > 0.0;
+        }
+        if !closes {
+            for index in 0..4 {
+                self.solve_leg(index, q, trig, scales)?;
+            }
+        }
+        let mut inverse_distance = [0.0; 4];
+        let mut inverse_sin_beta = [0.0; 4];
+        let mut cos_alpha = [0.0; 4];
+        let mut sin_alpha = [0.0; 4];
+        for i in 0..4 {
+            let inverse_product = 1.0 / (distance[i] * sin_beta[i]);
+            inverse_distance[i] = inverse_product * sin_beta[i];
+            inverse_sin_beta[i] = inverse_product * distance[i];
+            let cos_psi =
+                ((l1 * l1 + d2[i] - l2 * l2) * scales.half_inverse_l1 * inverse_distance[i])
+                    .clamp(-1.0, 1.0);
+            let sin_psi = l2 * sin_beta[i] * inverse_distance[i];
+            cos_alpha[i] = (px[i] * cos_psi - py[i] * sin_psi) * inverse_distance[i];
+            sin_alpha[i] = (py[i] * cos_psi + px[i] * sin_psi) * inverse_distance[i];
+        }
         let mut tips = [LegTip {
             angles: [0.0; 3],
             alpha_gradient: [0.0; 2],
             beta_gradient: [0.0; 2],
         }; 4];
-        for (index, tip) in tips.iter_mut().enumerate() {
-            let leg = self.solve_leg(index, q, trig, scales)?;
-            let (alpha_gradient, beta_gradient) = self.tip_gradients(&leg, scales);
+        for (i, tip) in tips.iter_mut().enumerate() {
+            let beta = cos_beta[i].acos();
+            let alpha = if sin_alpha[i] > 0.0 {
+                cos_alpha[i].clamp(-1.0, 1.0).acos()
+            } else {
+                sin_alpha[i].atan2(cos_alpha[i])
+            };
+            let gamma = TAU + self.legs[i].mirror * q[2] - alpha - beta;
+            let inverse_d2 = inverse_distance[i] * inverse_distance[i];
+            let beta_scale = 2.0 * scales.half_inverse_l1_l2 * inverse_sin_beta[i];
+            let psi_scale = -(d2[i] - l1 * l1 + l2 * l2)
+                * inverse_d2
+                * scales.half_inverse_l1_l2
+                * inverse_sin_beta[i];
             *tip = LegTip {
-                angles: leg.angles,
-                alpha_gradient,
-                beta_gradient,
+                angles: [alpha, beta, gamma],
+                alpha_gradient: [
+                    -py[i] * inverse_d2 + psi_scale * px[i],
+                    px[i] * inverse_d2 + psi_scale * py[i],
+                ],
+                beta_gradient: [px[i] * beta_scale, py[i] * beta_scale],
             };
         }
         Ok(tips)
