@@ -474,6 +474,25 @@ fn out_of_range_poses_are_errors_naming_the_leg() {
         Err(RangeError::NonFinitePose { .. }) => {}
         other => panic!("expected NonFinitePose, got {other:?}"),
     }
+    // The equations of motion (all legs at once) refuse the same poses with
+    // the same errors as the leg-by-leg form, on a grid through and beyond the range.
+    let base = BaseMotion::default();
+    let mut refused = 0;
+    for i in 0..=40 {
+        for j in 0..=40 {
+            for theta in [-0.3, 0.0, 0.2] {
+                let q = [-25e-3 + 1.25e-3 * i as f64, -27e-3 + 1.25e-3 * j as f64, theta];
+                let platform = PlatformState {
+                    pose: model.absolute_pose(&q, &base.pose),
+                    velocity: [0.0; 3],
+                };
+                let expected = model.elastic(q).err();
+                refused += usize::from(expected.is_some());
+                assert_eq!(model.respond(&platform, &base).err(), expected, "at {q:?}");
+            }
+        }
+    }
+    assert!(refused > 500, "the grid reaches beyond the range: {refused} refused");
 }
 
 #[test]
