@@ -236,9 +236,10 @@ fn main() {
         p.pose[1] += (i & 7) as f64 * 1e-9;
         black_box(isolator.respond(black_box(&p), black_box(&base)).unwrap());
     });
-    // The transcendental calls one evaluation makes: per leg sqrt (|P|), two
-    // acos, one atan2, two sqrt (sin beta, sin psi); sin_cos of the relative
-    // pitch (elastic) and of the base pitch, twice (relative pose and force rotation).
+    // The transcendental calls one evaluation makes: per leg two sqrt (|P|,
+    // sin beta) and two acos (beta, alpha; atan2 only where rod 1 would point
+    // downwards, outside the working range); the small-angle sin_cos of the
+    // base pitch and of the relative pitch (model::trig).
     let floor = time_per_call(N, |i| {
         let x = 0.3 + (i & 7) as f64 * 1e-9;
         let mut sum = 0.0;
@@ -247,14 +248,11 @@ fn main() {
             sum += (y * y + 0.2).sqrt()
                 + (y * 0.5).acos()
                 + (y * 0.4).acos()
-                + (y * 0.3).atan2(0.7)
-                + (1.0 - y * y * 0.1).sqrt()
-                + (1.0 - y * y * 0.2).sqrt();
+                + (1.0 - y * y * 0.1).sqrt();
         }
-        let (s1, c1) = (x * 0.01).sin_cos();
-        let (s2, c2) = (x * 0.02).sin_cos();
-        let (s3, c3) = (x * 0.03).sin_cos();
-        black_box(sum + s1 + c1 + s2 + c2 + s3 + c3);
+        let (s1, c1) = coupled_isolator::model::trig::sin_cos(x * 0.01);
+        let (s2, c2) = coupled_isolator::model::trig::sin_cos(x * 0.02);
+        black_box(sum + s1 + c1 + s2 + c2);
     });
     // The same evaluation with massive rods (MODEL.md §9: 1 g per rod): the
     // cost of the option when it is on (off, the massless path is unchanged).
@@ -275,7 +273,7 @@ fn main() {
         rhs_rods * 1e9,
         rhs_rods / rhs
     );
-    println!("its transcendental calls alone (4 x [3 sqrt, 2 acos, 1 atan2] + 3 sin_cos): {:>7.1} ns ({:.0}% of the evaluation)", floor * 1e9, floor / rhs * 100.0);
+    println!("its transcendental calls alone (4 x [2 sqrt, 2 acos] + 2 small-angle sin_cos): {:>7.1} ns ({:.0}% of the evaluation)", floor * 1e9, floor / rhs * 100.0);
 
     // The sweep through the simulation core, no FMI layer.
     let samples: Vec<(f64, u64, u64)> = (0..5)
