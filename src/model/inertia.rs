@@ -154,8 +154,8 @@ fn rods(
     let trig = PitchTrig::new(q[2]);
     let (l1, l2) = (mechanism.rod1_length, mechanism.rod2_length);
     let mut points = [RodPoint::default(); 8];
-    for (index, leg) in mechanism.legs.iter().enumerate() {
-        let (angles, hessians) = mechanism.leg_angles_with_hessians(index, q, trig)?;
+    let legs = mechanism.legs_angles_with_hessians(q, trig)?;
+    for (index, (leg, (angles, hessians))) in mechanism.legs.iter().zip(&legs).enumerate() {
         let s = leg.mirror;
         let alpha = angles.angles[0];
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
@@ -410,8 +410,9 @@ pub(crate) fn rod_positions(
     let (sin_ts, cos_ts) = trig::sin_cos(base_pose[2]);
     let l1 = mechanism.rod1_length;
     let mut out = Vec::new();
-    for (index, leg) in mechanism.legs.iter().enumerate() {
-        let angles = mechanism.leg_angles(index, q, trig)?.angles;
+    let legs = mechanism.legs_angles(q, trig)?;
+    for (leg, angles) in mechanism.legs.iter().zip(&legs) {
+        let angles = angles.angles;
         let s = leg.mirror;
         let u = [s * l1 * angles[0].cos(), l1 * angles[0].sin()];
         let r = leg.platform_hinge_x;

@@ -266,12 +266,8 @@ impl Isolator {
         let rest = &mechanism.rest_angles;
         let mut energy = 0.0;
         let mut gradient = [0.0; 3];
-        let mut legs = [LegAngles {
-            angles: [0.0; 3],
-            gradient: [[0.0; 3]; 3],
-        }; 4];
-        for (index, leg) in legs.iter_mut().enumerate() {
-            *leg = mechanism.leg_angles(index, q, trig)?;
+        let legs = mechanism.legs_angles(q, trig)?;
+        for leg in &legs {
             for hinge in 0..3 {
                 let deflection = leg.angles[hinge] - rest[hinge];
                 let moment = stiffness[hinge] * deflection;
@@ -296,8 +292,7 @@ impl Isolator {
         let stiffness = &self.parameters.hinge_stiffness;
         let rest = &mechanism.rest_angles;
         let mut matrix = [[0.0; 3]; 3];
-        for index in 0..4 {
-            let (leg, hessians) = mechanism.leg_angles_with_hessians(index, q, trig)?;
+        for (leg, hessians) in &mechanism.legs_angles_with_hessians(q, trig)? {
             for hinge in 0..3 {
                 let deflection = leg.angles[hinge] - rest[hinge];
                 let grad = &leg.gradient[hinge];

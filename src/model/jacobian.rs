@@ -120,8 +120,8 @@ impl Isolator {
         let mut force_q = [[0.0; 3]; 3];
         let mut force_q_dot = [[0.0; 3]; 3];
         let mut angle_q = [[0.0; 3]; 12];
-        for index in 0..4 {
-            let (leg, hessians) = self.mechanism.leg_angles_with_hessians(index, q, trig)?;
+        let legs = self.mechanism.legs_angles_with_hessians(q, trig)?;
+        for (index, (leg, hessians)) in legs.iter().enumerate() {
             for hinge in 0..3 {
                 let g = &leg.gradient[hinge];
                 let h = &hessians[hinge];

@@ -107,7 +107,7 @@ impl fmt::Display for RangeError {
 impl std::error::Error for RangeError {}
 
 /// The three hinge angles of one leg and their gradients with respect to `q`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LegAngles {
     /// `(alpha, beta, gamma)`, rad.
     pub angles: [f64; 3],
@@ -138,6 +138,14 @@ impl LegGeometry {
             self.mirror * (q_dot[0] - r * trig.sin * q_dot[2]),
             q_dot[1] + r * trig.cos * q_dot[2],
         ]
+    }
+
+    /// `dP/dq` (2 x 3): row 0 is `Px`, row 1 is `Py`.
+    #[inline]
+    pub fn tip_jacobian(&self, trig: PitchTrig) -> [[f64; 3]; 2] {
+        let r = self.platform_hinge_x;
+        let s = self.mirror;
+        [[s, 0.0, -s * r * trig.sin], [0.0, 1.0, r * trig.cos]]
     }
 
     /// `(dP/dq)ᵀ g`: a generalised force from a force `g` at the platform
@@ -176,7 +184,7 @@ struct RodScales {
 }
 
 /// Intermediate values of one leg's closed form, kept for the second derivatives.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 struct LegSolution {
     /// `P` in the leg frame.
     tip: [f64; 2],
@@ -196,8 +204,6 @@ struct LegSolution {
     cos_psi: f64,
     /// Its sine.
     sin_psi: f64,
-    /// `dP/dq` (2 x 3): row 0 is `Px`, row 1 is `Py`.
-    tip_jacobian: [[f64; 3]; 2],
     angles: [f64; 3],
 }
 
@@ -246,7 +252,8 @@ impl Mechanism {
         // The closed form must give back the rest angles: this fails only if
         // the rest configuration is not on the branch the closed form follows.
         let rest = mechanism
-            .leg_angles(0, [0.0; 3], PitchTrig::new(0.0))
+            .legs_angles([0.0; 3], PitchTrig::new(0.0))
+            .map(|legs| legs[0])
             .map_err(|error| ParameterError {
                 parameter: "beta0",
                 value: beta0,
@@ -301,81 +308,106 @@ impl Mechanism {
         }
     }
 
+    /// Why leg `index` cannot close at `q` (its hinges' distance outside the
+    /// open span, or the chain straight or flat to rounding), if it cannot.
+    #[inline(never)]
+    fn leg_error(&self, index: usize, q: Pose, distance: f64, sin_beta: f64) -> Option<RangeError> {
+        let span = self.span();
+        let closes = distance > span.0 && distance < span.1 && sin_beta > 0.0;
+        (!closes).then_some(RangeError::LegCannotClose {
+            leg: index + 1,
+            pose: q,
+            hinge_distance: distance,
+            span,
+        })
+    }
+
+    /// The closed form of all four legs, stage by stage (distances, then
+    /// cosines and square roots, then the divisions, then the `acos`), each
+    /// stage a loop over the legs: their long dependency chains (two square
+    /// roots, a division, two `acos` each) then overlap in the processor
+    /// instead of queueing behind each other. The first leg that cannot close
+    /// is the error.
     #[inline]
-    fn solve_leg(
+    fn solve_legs(
         &self,
-        index: usize,
         q: Pose,
         trig: PitchTrig,
         scales: RodScales,
-    ) -> Result<LegSolution, RangeError> {
-        let leg = &self.legs[index];
+    ) -> Result<[LegSolution; 4], RangeError> {
         let (l1, l2) = (self.rod1_length, self.rod2_length);
-        let r = leg.platform_hinge_x;
-        let s = leg.mirror;
-        // Platform hinge in the base frame, then in the leg's mirrored frame.
-        let px = s * (q[0] + r * trig.cos - leg.base_hinge_x);
-        let py = self.height + q[1] + r * trig.sin;
-        let distance_squared = px * px + py * py;
-        let distance = distance_squared.sqrt();
         let span = self.span();
-        if !(distance > span.0 && distance < span.1) {
-            return Err(RangeError::LegCannotClose {
-                leg: index + 1,
-                pose: q,
-                hinge_distance: distance,
-                span,
-            });
-        }
-        let cos_beta = (l1 * l1 + l2 * l2 - distance_squared) * scales.half_inverse_l1_l2;
-        // Inside the open span the cosine is strictly inside (-1, 1) in exact
-        // arithmetic; clamp against rounding at the very edge.
-        let cos_beta = cos_beta.clamp(-1.0, 1.0);
-        let sin_beta = (1.0 - cos_beta * cos_beta).sqrt();
-        if !(sin_beta > 0.0) {
-            return Err(RangeError::LegCannotClose {
-                leg: index + 1,
-                pose: q,
-                hinge_distance: distance,
-                span,
-            });
-        }
-        // The one division of the leg: 1 / D and 1 / sin beta from 1 / (D sin beta).
-        let inverse_product = 1.0 / (distance * sin_beta);
-        let inverse_distance = inverse_product * sin_beta;
-        let inverse_sin_beta = inverse_product * distance;
-        let cos_psi =
-            ((l1 * l1 + distance_squared - l2 * l2) * scales.half_inverse_l1 * inverse_distance)
+        let mut px = [0.0; 4];
+        let mut py = [0.0; 4];
+        let mut distance_squared = [0.0; 4];
+        let mut distance = [0.0; 4];
+        let mut cos_beta = [0.0; 4];
+        let mut sin_beta = [0.0; 4];
+        let mut closes = true;
+        for i in 0..4 {
+            let leg = &self.legs[i];
+            let r = leg.platform_hinge_x;
+            // Platform hinge in the base frame, then in the leg's mirrored frame.
+            px[i] = leg.mirror * (q[0] + r * trig.cos - leg.base_hinge_x);
+            py[i] = self.height + q[1] + r * trig.sin;
+            distance_squared[i] = px[i] * px[i] + py[i] * py[i];
+            distance[i] = distance_squared[i].sqrt();
+            // Inside the open span the cosine is strictly inside (-1, 1) in
+            // exact arithmetic; clamp against rounding at the very edge.
+            cos_beta[i] = ((l1 * l1 + l2 * l2 - distance_squared[i]) * scales.half_inverse_l1_l2)
                 .clamp(-1.0, 1.0);
-        // Law of sines in the triangle of the two rods and P: sin psi / l2 = sin beta / D
-        // (psi is opposite rod 2, beta opposite P); positive with sin beta.
-        let sin_psi = l2 * sin_beta * inverse_distance;
-        let beta = cos_beta.acos();
-        // alpha = atan2(Py, Px) + psi. By the angle-addition formulas its cosine
-        // and sine are known without the atan2; where rod 1 points upwards
-        // (sin alpha > 0, all of the mechanism's working range) acos gives it
-        // at a quarter of glibc atan2's cost.
-        let cos_alpha = (px * cos_psi - py * sin_psi) * inverse_distance;
-        let sin_alpha = (py * cos_psi + px * sin_psi) * inverse_distance;
-        let alpha = if sin_alpha > 0.0 {
-            cos_alpha.clamp(-1.0, 1.0).acos()
-        } else {
-            sin_alpha.atan2(cos_alpha)
-        };
-        let gamma = TAU + s * q[2] - alpha - beta;
-        Ok(LegSolution {
-            tip: [px, py],
-            distance_squared,
-            distance,
-            inverse_distance,
-            cos_beta,
-            sin_beta,
-            inverse_sin_beta,
-            cos_psi,
-            sin_psi,
-            tip_jacobian: [[s, 0.0, -s * r * trig.sin], [0.0, 1.0, r * trig.cos]],
-            angles: [alpha, beta, gamma],
-        })
+            sin_beta[i] = (1.0 - cos_beta[i] * cos_beta[i]).sqrt();
+            closes &= distance[i] > span.0 && distance[i] < span.1 && sin_beta[i] > 0.0;
+        }
+        if !closes {
+            if let Some(error) = (0..4).find_map(|i| self.leg_error(i, q, distance[i], sin_beta[i]))
+            {
+                return Err(error);
+            }
+        }
+        let mut legs = [LegSolution::default(); 4];
+        for (i, leg) in legs.iter_mut().enumerate() {
+            // The one division of the leg: 1 / D and 1 / sin beta from 1 / (D sin beta).
+            let inverse_product = 1.0 / (distance[i] * sin_beta[i]);
+            let inverse_distance = inverse_product * sin_beta[i];
+            let cos_psi = ((l1 * l1 + distance_squared[i] - l2 * l2)
+                * scales.half_inverse_l1
+                * inverse_distance)
+                .clamp(-1.0, 1.0);
+            // Law of sines in the triangle of the two rods and P: sin psi / l2 =
+            // sin beta / D (psi is opposite rod 2, beta opposite P).
+            let sin_psi = l2 * sin_beta[i] * inverse_distance;
+            *leg = LegSolution {
+                tip: [px[i], py[i]],
+                distance_squared: distance_squared[i],
+                distance: distance[i],
+                inverse_distance,
+                cos_beta: cos_beta[i],
+                sin_beta: sin_beta[i],
+                inverse_sin_beta: inverse_product * distance[i],
+                cos_psi,
+                sin_psi,
+                angles: [0.0; 3],
+            };
+        }
+        for (i, leg) in legs.iter_mut().enumerate() {
+            let beta = leg.cos_beta.acos();
+            // alpha = atan2(Py, Px) + psi. By the angle-addition formulas its
+            // cosine and sine are known without the atan2; where rod 1 points
+            // upwards (sin alpha > 0, all of the mechanism's working range) acos
+            // gives it at a quarter of glibc atan2's cost.
+            let [px, py] = leg.tip;
+            let cos_alpha = (px * leg.cos_psi - py * leg.sin_psi) * leg.inverse_distance;
+            let sin_alpha = (py * leg.cos_psi + px * leg.sin_psi) * leg.inverse_distance;
+            let alpha = if sin_alpha > 0.0 {
+                cos_alpha.clamp(-1.0, 1.0).acos()
+            } else {
+                sin_alpha.atan2(cos_alpha)
+            };
+            let gamma = TAU + self.legs[i].mirror * q[2] - alpha - beta;
+            leg.angles = [alpha, beta, gamma];
+        }
+        Ok(legs)
     }
 
     /// Gradients of `(alpha, beta)` with respect to the tip `P`.
@@ -409,96 +441,28 @@ impl Mechanism {
     /// [`LegGeometry::tip_jacobian_transposed`]).
     #[inline]
     pub fn leg_tips(&self, q: Pose, trig: PitchTrig) -> Result<[LegTip; 4], RangeError> {
-        // The closed form of `solve_leg` and `tip_gradients`, operation for
-        // operation (the same bits), but stage by stage for all four legs:
-        // the legs' long dependency chains (two square roots, a division, two
-        // acos) then overlap instead of queueing behind each other. Where any
-        // leg cannot close, the leg-by-leg form finds and names the first.
         let scales = self.rod_scales();
-        let (l1, l2) = (self.rod1_length, self.rod2_length);
-        let span = self.span();
-        let mut px = [0.0; 4];
-        let mut py = [0.0; 4];
-        let mut d2 = [0.0; 4];
-        let mut distance = [0.0; 4];
-        let mut cos_beta = [0.0; 4];
-        let mut sin_beta = [0.0; 4];
-        let mut closes = true;
-        for i in 0..4 {
-            let leg = &self.legs[i];
-            let r = leg.platform_hinge_x;
-            px[i] = leg.mirror * (q[0] + r * trig.cos - leg.base_hinge_x);
-            py[i] = self.height + q[1] + r * trig.sin;
-            d2[i] = px[i] * px[i] + py[i] * py[i];
-            distance[i] = d2[i].sqrt();
-            closes &= distance[i] > span.0 && distance[i] < span.1;
-            cos_beta[i] =
-                ((l1 * l1 + l2 * l2 - d2[i]) * scales.half_inverse_l1_l2).clamp(-1.0, 1.0);
-            sin_beta[i] = (1.0 - cos_beta[i] * cos_beta[i]).sqrt();
-            closes &= sin_beta[i] > 0.0;
-        }
-        if !closes {
-            for index in 0..4 {
-                self.solve_leg(index, q, trig, scales)?;
+        let legs = self.solve_legs(q, trig, scales)?;
+        Ok(legs.map(|leg| {
+            let (alpha_gradient, beta_gradient) = self.tip_gradients(&leg, scales);
+            LegTip {
+                angles: leg.angles,
+                alpha_gradient,
+                beta_gradient,
             }
-        }
-        let mut inverse_distance = [0.0; 4];
-        let mut inverse_sin_beta = [0.0; 4];
-        let mut cos_alpha = [0.0; 4];
-        let mut sin_alpha = [0.0; 4];
-        for i in 0..4 {
-            let inverse_product = 1.0 / (distance[i] * sin_beta[i]);
-            inverse_distance[i] = inverse_product * sin_beta[i];
-            inverse_sin_beta[i] = inverse_product * distance[i];
-            let cos_psi =
-                ((l1 * l1 + d2[i] - l2 * l2) * scales.half_inverse_l1 * inverse_distance[i])
-                    .clamp(-1.0, 1.0);
-            let sin_psi = l2 * sin_beta[i] * inverse_distance[i];
-            cos_alpha[i] = (px[i] * cos_psi - py[i] * sin_psi) * inverse_distance[i];
-            sin_alpha[i] = (py[i] * cos_psi + px[i] * sin_psi) * inverse_distance[i];
-        }
-        let mut tips = [LegTip {
-            angles: [0.0; 3],
-            alpha_gradient: [0.0; 2],
-            beta_gradient: [0.0; 2],
-        }; 4];
-        for (i, tip) in tips.iter_mut().enumerate() {
-            let beta = cos_beta[i].acos();
-            let alpha = if sin_alpha[i] > 0.0 {
-                cos_alpha[i].clamp(-1.0, 1.0).acos()
-            } else {
-                sin_alpha[i].atan2(cos_alpha[i])
-            };
-            let gamma = TAU + self.legs[i].mirror * q[2] - alpha - beta;
-            let inverse_d2 = inverse_distance[i] * inverse_distance[i];
-            let beta_scale = 2.0 * scales.half_inverse_l1_l2 * inverse_sin_beta[i];
-            let psi_scale = -(d2[i] - l1 * l1 + l2 * l2)
-                * inverse_d2
-                * scales.half_inverse_l1_l2
-                * inverse_sin_beta[i];
-            *tip = LegTip {
-                angles: [alpha, beta, gamma],
-                alpha_gradient: [
-                    -py[i] * inverse_d2 + psi_scale * px[i],
-                    px[i] * inverse_d2 + psi_scale * py[i],
-                ],
-                beta_gradient: [px[i] * beta_scale, py[i] * beta_scale],
-            };
-        }
-        Ok(tips)
+        }))
     }
 
-    /// The hinge angles of leg `index` (0-based) and their gradients in `q`.
+    /// The hinge angles of the four legs and their gradients in `q`.
     #[inline]
-    pub fn leg_angles(
-        &self,
-        index: usize,
-        q: Pose,
-        trig: PitchTrig,
-    ) -> Result<LegAngles, RangeError> {
+    pub fn legs_angles(&self, q: Pose, trig: PitchTrig) -> Result<[LegAngles; 4], RangeError> {
         let scales = self.rod_scales();
-        let leg = self.solve_leg(index, q, trig, scales)?;
-        Ok(self.angles_and_gradients(index, &leg, scales))
+        let legs = self.solve_legs(q, trig, scales)?;
+        let mut angles = [LegAngles::default(); 4];
+        for (index, (angles, leg)) in angles.iter_mut().zip(&legs).enumerate() {
+            *angles = self.angles_and_gradients(index, leg, scales, trig);
+        }
+        Ok(angles)
     }
 
     #[inline]
@@ -507,9 +471,10 @@ impl Mechanism {
         index: usize,
         leg: &LegSolution,
         scales: RodScales,
+        trig: PitchTrig,
     ) -> LegAngles {
         let (grad_alpha_p, grad_beta_p) = self.tip_gradients(leg, scales);
-        let jac = &leg.tip_jacobian;
+        let jac = &self.legs[index].tip_jacobian(trig);
         let mut gradient = [[0.0; 3]; 3];
         for k in 0..3 {
             let alpha_k = grad_alpha_p[0] * jac[0][k] + grad_alpha_p[1] * jac[1][k];
@@ -525,18 +490,31 @@ impl Mechanism {
         }
     }
 
-    /// The hinge angles, their gradients and their Hessians (`hessian[j]` is
-    /// `d² angle_j / dq²`) of leg `index`.
-    pub fn leg_angles_with_hessians(
+    /// The hinge angles of the four legs, their gradients and their Hessians
+    /// (`hessian[j]` is `d² angle_j / dq²`).
+    pub fn legs_angles_with_hessians(
         &self,
-        index: usize,
         q: Pose,
         trig: PitchTrig,
-    ) -> Result<(LegAngles, [Matrix3; 3]), RangeError> {
+    ) -> Result<[(LegAngles, [Matrix3; 3]); 4], RangeError> {
         let scales = self.rod_scales();
-        let leg = self.solve_leg(index, q, trig, scales)?;
-        let first = self.angles_and_gradients(index, &leg, scales);
-        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(&leg, scales);
+        let legs = self.solve_legs(q, trig, scales)?;
+        let mut out = [(LegAngles::default(), [[[0.0; 3]; 3]; 3]); 4];
+        for (index, (out, leg)) in out.iter_mut().zip(&legs).enumerate() {
+            *out = self.hessians(index, leg, scales, trig);
+        }
+        Ok(out)
+    }
+
+    fn hessians(
+        &self,
+        index: usize,
+        leg: &LegSolution,
+        scales: RodScales,
+        trig: PitchTrig,
+    ) -> (LegAngles, [Matrix3; 3]) {
+        let first = self.angles_and_gradients(index, leg, scales, trig);
+        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(leg, scales);
         let (l1, l2) = (self.rod1_length, self.rod2_length);
         let [px, py] = leg.tip;
         let d2 = leg.distance_squared;
@@ -585,7 +563,7 @@ impl Mechanism {
         }
 
         // Chain rule to q: J^T H_P J + sum_k (d angle/dP_k) d²P_k/dq².
-        let jac = &leg.tip_jacobian;
+        let jac = &self.legs[index].tip_jacobian(trig);
         let r = self.legs[index].platform_hinge_x;
         let s = self.legs[index].mirror;
         // Only the pitch-pitch entries of d²P/dq² are non-zero.
@@ -615,6 +593,6 @@ impl Mechanism {
                 hessian_gamma[a][b] = -hessian_alpha[a][b] - hessian_beta[a][b];
             }
         }
-        Ok((first, [hessian_alpha, hessian_beta, hessian_gamma]))
+        (first, [hessian_alpha, hessian_beta, hessian_gamma])
     }
 }

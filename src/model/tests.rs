@@ -481,7 +481,11 @@ fn out_of_range_poses_are_errors_naming_the_leg() {
     for i in 0..=40 {
         for j in 0..=40 {
             for theta in [-0.3, 0.0, 0.2] {
-                let q = [-25e-3 + 1.25e-3 * i as f64, -27e-3 + 1.25e-3 * j as f64, theta];
+                let q = [
+                    -25e-3 + 1.25e-3 * i as f64,
+                    -27e-3 + 1.25e-3 * j as f64,
+                    theta,
+                ];
                 let platform = PlatformState {
                     pose: model.absolute_pose(&q, &base.pose),
                     velocity: [0.0; 3],
@@ -492,7 +496,10 @@ fn out_of_range_poses_are_errors_naming_the_leg() {
             }
         }
     }
-    assert!(refused > 500, "the grid reaches beyond the range: {refused} refused");
+    assert!(
+        refused > 500,
+        "the grid reaches beyond the range: {refused} refused"
+    );
 }
 
 #[test]
