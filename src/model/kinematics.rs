@@ -328,7 +328,7 @@ impl Mechanism {
     /// roots, a division, two `acos` each) then overlap in the processor
     /// instead of queueing behind each other. The first leg that cannot close
     /// is the error.
-    #[inline]
+    #[inline(always)]
     fn solve_legs(
         &self,
         q: Pose,
@@ -439,7 +439,7 @@ impl Mechanism {
     /// equations of motion need, without the chain rule to `q` (the caller
     /// applies `dP/dq` once to the sum of a leg's hinge moments, see
     /// [`LegGeometry::tip_jacobian_transposed`]).
-    #[inline]
+    #[inline(always)]
     pub fn leg_tips(&self, q: Pose, trig: PitchTrig) -> Result<[LegTip; 4], RangeError> {
         let scales = self.rod_scales();
         let legs = self.solve_legs(q, trig, scales)?;
