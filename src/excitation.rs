@@ -36,7 +36,9 @@ impl Sweep {
         self.amplitude.iter().any(|a| *a != 0.0)
     }
 
-    /// Phase `phi(t)`, its rate and its second derivative (rad, rad/s, rad/s²).
+    /// Phase `phi(t) / 2π` in turns, and the phase's rate and second
+    /// derivative (rad/s, rad/s²). In turns, so that the sine can reduce it
+    /// exactly ([`crate::model::trig::sin_cos_turns`]).
     #[inline]
     fn phase(&self, t: f64) -> (f64, f64, f64) {
         let f0 = self.start_frequency;
@@ -45,13 +47,13 @@ impl Sweep {
         if t <= duration {
             let chirp = (f1 - f0) / duration;
             (
-                TAU * (f0 * t + 0.5 * chirp * t * t),
+                f0 * t + 0.5 * chirp * t * t,
                 TAU * (f0 + chirp * t),
                 TAU * chirp,
             )
         } else {
-            let phase_at_end = TAU * (0.5 * (f0 + f1) * duration);
-            (phase_at_end + TAU * f1 * (t - duration), TAU * f1, 0.0)
+            let turns_at_end = 0.5 * (f0 + f1) * duration;
+            (turns_at_end + f1 * (t - duration), TAU * f1, 0.0)
         }
     }
 
@@ -61,8 +63,8 @@ impl Sweep {
         if !self.is_active() || t < 0.0 {
             return AxisMotion::default();
         }
-        let (phase, rate, rate_of_rate) = self.phase(t);
-        let (sin, cos) = phase.sin_cos();
+        let (turns, rate, rate_of_rate) = self.phase(t);
+        let (sin, cos) = crate::model::trig::sin_cos_turns(turns);
         let mut motion = AxisMotion::default();
         for axis in 0..3 {
             let a = self.amplitude[axis];
