@@ -110,13 +110,21 @@ def write_table(path, rows):
         writer.writerows([cell(r[h]) for h in HEADER] for r in rows)
 
 
-def cases(design, fmi, master, hinge_defaults, road):
+def hinge_defaults(isolator_fmu):
+    """The isolator's hinge stiffnesses k1, k2, k3 as its model description starts them."""
+    from fmpy import read_model_description
+
+    starts = {v.name: v.start for v in read_model_description(str(isolator_fmu)).modelVariables}
+    return {k: float(starts[k]) for k in HINGES}
+
+
+def cases(design, fmi, master, hinges, road):
     points = []
     for scale in design["stiffness_scale"]:
         for m in design["payload_mass"]:
             for c in design["road_class"]:
                 points.append({"case": len(points), "stiffness_scale": scale,
-                               **{k: v * scale for k, v in hinge_defaults.items()},
+                               **{k: v * scale for k, v in hinges.items()},
                                "payload_mass": m, "road_class": c, "speed": road["speed"], "seed": road["road.seed"],
                                "stop": design["stop"], "settle": design["settle"], "step": STEP, "fmi": fmi,
                                "master": master})
@@ -219,15 +227,13 @@ def main(argv=None):
     design = QUICK if args.quick else FULL
     sys.path.insert(0, str(HERE))
     import coupled_ride
-    from fmpy import read_model_description
 
     fmu_folder = ROOT / "dist" / f"fmi{args.fmi}"
     fmus = [fmu_folder / "CoupledIsolator.fmu", fmu_folder / "VehicleRoadInput.fmu"]
     for path in fmus:
         if not path.exists():
             sys.exit(f"{path} is missing: run scripts/build-fmus.sh first")
-    starts = {v.name: v.start for v in read_model_description(str(fmus[0])).modelVariables}
-    hinge_defaults = {k: float(starts[k]) for k in HINGES}
+    defaults = hinge_defaults(fmus[0])
     with tempfile.TemporaryDirectory() as scratch:  # the system's own bindings: seed, speed, g
         components, _ = coupled_ride.read_system(coupled_ride.pack_ssp(scratch, args.fmi))
     road, isolator_bindings = components["vehicle"][1], components["isolator"][1]
@@ -235,7 +241,7 @@ def main(argv=None):
         sys.exit(f"{coupled_ride.SSD.name} binds the isolator's g to {isolator_bindings.get('g')}, this study "
                  f"sets mount.restingFy = -m * {G}")
     folder = out_dir(args, STUDY)
-    points = cases(design, args.fmi, args.master, hinge_defaults, road)
+    points = cases(design, args.fmi, args.master, defaults, road)
     progress(f"{len(points)} cases ({len(design['stiffness_scale'])} stiffness x {len(design['payload_mass'])} "
              f"payload x {len(design['road_class'])} road classes), {design['stop']:g} s each, FMI {args.fmi}.0, "
              f"{args.master}; road seed {road['road.seed']} at {road['speed']:g} m/s")
@@ -292,7 +298,7 @@ def main(argv=None):
         "factors": {k: design[k] for k in ("stiffness_scale", "payload_mass", "road_class")},
         "fixed": {"system": "coupled_ride.ssd", "speed": road["speed"], "seed": road["road.seed"],
                   "stop": design["stop"], "step": STEP, "settle_after_fade_in": design["settle"],
-                  "hinge_defaults": hinge_defaults},
+                  "hinge_defaults": defaults},
         "summary": summary, "failures": [{"case": r["case"], "status": r["status"], "message": r["message"]}
                                          for r in rows if r["status"] != "ok"],
         "cluster": cluster_info, "machine": machine, "timings": timings,

@@ -123,10 +123,7 @@ def shipped(fmi):
 
 
 def study_case(fmi, master, stiffness_scale, payload_mass, road_class, stop, settle):
-    from fmpy import read_model_description
-
-    starts = {v.name: v.start for v in read_model_description(str(FMUS[0])).modelVariables}
-    hinges = {k: float(starts[k]) for k in design_study.HINGES}
+    hinges = design_study.hinge_defaults(FMUS[0])
     design = {"stiffness_scale": [stiffness_scale], "payload_mass": [payload_mass], "road_class": [road_class],
               "stop": stop, "settle": settle}
     case, = design_study.cases(design, fmi, master, hinges, {"speed": 15.0, "road.seed": 2})
