@@ -643,11 +643,15 @@ def main():
                        f"{numpy_cpu / t:,.0f} (both giving the 6 states every 1 ms; {numpy_cpu / t20:,.0f} against "
                        f"the FMU with all 20 outputs)", numpy_cpu / t >= 100))
         fmpy2 = numbers[f"fmpy_fmi2_{m}"]
+        # What a zero-cost FMU would still pay in this loop: fmpy's Python and the
+        # ctypes calls themselves (timed per call, less the FMU's own part).
         overhead = fmpy2["wall"] - inside[m]["gross"]
+        floor = fmpy2["wall"] - inside[m]["net"]
         checks.append((f"{m}: pythonfmu FMU / this FMU, same fmpy loop, >= 30",
                        f"{pyfmu_cpu / fmpy2['cpu']:,.1f} (this FMU through fmpy {fmpy2['cpu'] * 1e3:.0f} ms CPU, "
-                       f"{fmpy2['wall'] * 1e3:.0f} ms wall, of which outside the FMU {overhead * 1e3:.0f} ms: "
-                       f"a zero-cost FMU would give {numbers['pythonfmu']['wall'] / overhead:,.1f} on wall times)",
+                       f"{fmpy2['wall'] * 1e3:.0f} ms wall, of which fmpy's Python {overhead * 1e3:.0f} ms and the "
+                       f"ctypes calls {(floor - overhead) * 1e3:.0f} ms: a zero-cost FMU would give "
+                       f"{numbers['pythonfmu']['wall'] / floor:,.1f} on wall times)",
                        pyfmu_cpu / fmpy2["cpu"] >= 30))
         frac = inside[m]["net"] / fmpy2["wall"]
         frac_cpu = numbers[key]["cpu"] / fmpy2["cpu"]
