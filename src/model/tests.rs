@@ -474,8 +474,8 @@ fn out_of_range_poses_are_errors_naming_the_leg() {
         Err(RangeError::NonFinitePose { .. }) => {}
         other => panic!("expected NonFinitePose, got {other:?}"),
     }
-    // The equations of motion (all legs at once) refuse the same poses with
-    // the same errors as the leg-by-leg form, on a grid through and beyond the range.
+    // The equations of motion refuse the same poses with the same errors as
+    // the elastic energy, on a grid through and beyond the range.
     let base = BaseMotion::default();
     let mut refused = 0;
     for i in 0..=40 {
