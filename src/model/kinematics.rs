@@ -460,7 +460,7 @@ impl Mechanism {
         let legs = self.solve_legs(q, trig, scales)?;
         let mut angles = [LegAngles::default(); 4];
         for (index, (angles, leg)) in angles.iter_mut().zip(&legs).enumerate() {
-            *angles = self.angles_and_gradients(index, leg, scales, trig);
+            *angles = self.angles_and_gradients(index, leg, self.tip_gradients(leg, scales), trig);
         }
         Ok(angles)
     }
@@ -470,10 +470,9 @@ impl Mechanism {
         &self,
         index: usize,
         leg: &LegSolution,
-        scales: RodScales,
+        (grad_alpha_p, grad_beta_p): ([f64; 2], [f64; 2]),
         trig: PitchTrig,
     ) -> LegAngles {
-        let (grad_alpha_p, grad_beta_p) = self.tip_gradients(leg, scales);
         let jac = &self.legs[index].tip_jacobian(trig);
         let mut gradient = [[0.0; 3]; 3];
         for k in 0..3 {
@@ -513,8 +512,8 @@ impl Mechanism {
         scales: RodScales,
         trig: PitchTrig,
     ) -> (LegAngles, [Matrix3; 3]) {
-        let first = self.angles_and_gradients(index, leg, scales, trig);
         let (grad_alpha_p, grad_beta_p) = self.tip_gradients(leg, scales);
+        let first = self.angles_and_gradients(index, leg, (grad_alpha_p, grad_beta_p), trig);
         let (l1, l2) = (self.rod1_length, self.rod2_length);
         let [px, py] = leg.tip;
         let d2 = leg.distance_squared;
