@@ -13,7 +13,16 @@ use coupled_isolator::model::{BaseMotion, Isolator, Parameters, PlatformState};
 use coupled_isolator::simulation::{
     BaseInputs, BaseSettings, Simulation, Solver, StartCondition, STATE_SIZE,
 };
-use coupled_isolator::solver::DormandPrince45;
+use coupled_isolator::solver::{DormandPrince45, DormandPrince853, Statistics};
+
+/// The FMU's default absolute tolerances: 1e-10 in state units, the energies
+/// weighed by the payload's weight (1.086 kg).
+const ATOL: [f64; STATE_SIZE] = {
+    let mut atol = [1e-10; STATE_SIZE];
+    atol[6] = 1e-10 * 1.086 * 9.81;
+    atol[7] = atol[6];
+    atol
+};
 
 fn median(mut samples: Vec<f64>) -> f64 {
     samples.sort_by(f64::total_cmp);
@@ -217,16 +226,13 @@ fn main() {
         sweep,
         interpolate: std::env::args().any(|a| a == "--interpolate"),
     };
-    let mut atol = [1e-10; STATE_SIZE];
-    atol[6] = 1e-10 * 1.086 * 9.81;
-    atol[7] = atol[6];
     if callgrind {
         callgrind_workload(
             &isolator,
             &platform,
             &base,
             settings,
-            Solver::DormandPrince45(DormandPrince45::new(1e-8, atol, 1e-2)),
+            Solver::DormandPrince45(DormandPrince45::new(1e-8, ATOL, 1e-2)),
         );
         return;
     }
@@ -275,59 +281,59 @@ fn main() {
     );
     println!("its transcendental calls alone (4 x [2 sqrt, 2 acos] + 2 small-angle sin_cos): {:>7.1} ns ({:.0}% of the evaluation)", floor * 1e9, floor / rhs * 100.0);
 
-    // The sweep through the simulation core, no FMI layer.
-    let samples: Vec<(f64, u64, u64)> = (0..5)
-        .map(|_| {
-            let solver = Solver::DormandPrince45(DormandPrince45::new(1e-8, atol, 1e-2));
-            let (mut simulation, _) = Simulation::start(
-                isolator,
-                settings,
-                solver,
-                0.0,
-                BaseInputs::default(),
-                &[[None; 6]; 2],
-                StartCondition::Equilibrium,
-            )
-            .unwrap();
-            let started = Instant::now();
-            for k in 0..60_000 {
-                simulation.set_inputs(BaseInputs::default(), &[[None; 6]; 2]);
-                simulation.advance((k + 1) as f64 * 1e-3).unwrap();
-            }
-            let elapsed = started.elapsed().as_secs_f64();
-            let stats = simulation.solver.statistics();
-            (elapsed, stats.rhs_evaluations, stats.accepted_steps)
-        })
-        .collect();
-    for (comm, max_step) in [(1e-2, 0.1), (1e-1, 0.1)] {
-        let solver = Solver::DormandPrince45(DormandPrince45::new(1e-8, atol, max_step));
-        let (mut simulation, _) = Simulation::start(
-            isolator,
-            settings,
-            solver,
-            0.0,
-            BaseInputs::default(),
-            &[[None; 6]; 2],
-            StartCondition::Equilibrium,
-        )
-        .unwrap();
-        let n = (60.0 / comm) as usize;
-        for k in 0..n {
-            simulation.set_inputs(BaseInputs::default(), &[[None; 6]; 2]);
-            simulation.advance((k + 1) as f64 * comm).unwrap();
+    // The sweep through the simulation core, no FMI layer: both adaptive
+    // methods, landing on every 1 ms point and interpolating across them.
+    type NewSolver = fn() -> Solver;
+    let methods: [(&str, NewSolver); 2] = [
+        ("DOPRI5", || {
+            Solver::DormandPrince45(DormandPrince45::new(1e-8, ATOL, 1e-2))
+        }),
+        ("DOP853", || {
+            Solver::DormandPrince853(DormandPrince853::new(1e-8, ATOL, 1e-2))
+        }),
+    ];
+    for interpolate in [false, true] {
+        let settings = BaseSettings {
+            interpolate,
+            ..settings
+        };
+        for (name, solver) in methods {
+            let samples: Vec<(f64, Statistics)> = (0..5)
+                .map(|_| {
+                    let (mut simulation, _) = Simulation::start(
+                        isolator,
+                        settings,
+                        solver(),
+                        0.0,
+                        BaseInputs::default(),
+                        &[[None; 6]; 2],
+                        StartCondition::Equilibrium,
+                    )
+                    .unwrap();
+                    let started = Instant::now();
+                    for k in 0..60_000 {
+                        simulation.set_inputs(BaseInputs::default(), &[[None; 6]; 2]);
+                        simulation.advance((k + 1) as f64 * 1e-3).unwrap();
+                    }
+                    (
+                        started.elapsed().as_secs_f64(),
+                        simulation.solver.statistics(),
+                    )
+                })
+                .collect();
+            let elapsed = median(samples.iter().map(|s| s.0).collect());
+            let stats = samples[0].1;
+            println!(
+                "60 s three-axis sweep, 1 ms communication steps, core only, {name}, {}: {:.1} ms ({:.0}x real time), {} accepted + {} rejected steps, {} evaluations ({:.2} per communication step), {:.0} ns per evaluation all-in",
+                if interpolate { "interpolating" } else { "landing" },
+                elapsed * 1e3,
+                60.0 / elapsed,
+                stats.accepted_steps,
+                stats.rejected_steps,
+                stats.rhs_evaluations,
+                stats.rhs_evaluations as f64 / 60_000.0,
+                elapsed / stats.rhs_evaluations as f64 * 1e9
+            );
         }
-        let stats = simulation.solver.statistics();
-        println!("  (rtol 1e-8 unconstrained by {comm} s communication steps: {} accepted, {} rejected steps)", stats.accepted_steps, stats.rejected_steps);
     }
-    let elapsed = median(samples.iter().map(|s| s.0).collect());
-    let (_, evaluations, steps) = samples[0];
-    println!(
-        "60 s three-axis sweep, 1 ms communication steps, core only: {:.1} ms ({:.0}x real time), {} internal steps, {} evaluations ({:.2} per communication step), {:.0} ns per evaluation all-in",
-        elapsed * 1e3,
-        60.0 / elapsed,
-        steps,
-        evaluations,
-        evaluations as f64 / 60_000.0,
-        elapsed / evaluations as f64 * 1e9
-    );
 }

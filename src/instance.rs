@@ -11,7 +11,7 @@ use crate::model::{Isolator, Parameters};
 use crate::simulation::{
     BaseInputs, BaseSettings, FailureKind, Simulation, Solver, StartCondition, STATE_SIZE,
 };
-use crate::solver::{DormandPrince45, Rk4};
+use crate::solver::{DormandPrince45, DormandPrince853, Rk4};
 use crate::variables::{
     by_vr, derivative_output, is_state, Causality, ValueType, Var, Variable, STATES, VARIABLES,
     VARIABLE_COUNT,
@@ -1373,10 +1373,18 @@ fn build_simulation(
         let mut atol = [absolute; STATE_SIZE];
         atol[6] = energy_tolerance;
         atol[7] = energy_tolerance;
-        Solver::DormandPrince45(
-            DormandPrince45::new(relative_tolerance, atol, v(Var::SolverMaxStep))
-                .with_max_steps_per_call(max_steps),
-        )
+        let max_step = v(Var::SolverMaxStep);
+        if v(Var::SolverMethod) == 3.0 {
+            Solver::DormandPrince853(
+                DormandPrince853::new(relative_tolerance, atol, max_step)
+                    .with_max_steps_per_call(max_steps),
+            )
+        } else {
+            Solver::DormandPrince45(
+                DormandPrince45::new(relative_tolerance, atol, max_step)
+                    .with_max_steps_per_call(max_steps),
+            )
+        }
     };
     let start = if v(Var::StartAtEquilibrium) != 0.0 {
         StartCondition::Equilibrium

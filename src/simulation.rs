@@ -7,7 +7,10 @@ use crate::input::{BaseSample, BaseTrajectory, InputDerivatives, InputHistory, V
 use crate::model::{
     BaseMotion, Equilibrium, EquilibriumError, Isolator, PlatformState, RangeError, Response,
 };
-use crate::solver::{DormandPrince45, Integrator, OdeSystem, Rk4, SolverError, Statistics};
+use crate::solver::{
+    DormandPrince45, DormandPrince853, EmbeddedRungeKutta, Integrator, Method, OdeSystem, Rk4,
+    SolverError, Statistics,
+};
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
 use std::fmt;
@@ -37,6 +40,8 @@ pub enum Solver {
     DormandPrince45(DormandPrince45<STATE_SIZE>),
     /// Fixed-step classical Runge-Kutta 4.
     RungeKutta4(Rk4<STATE_SIZE>),
+    /// Adaptive DOP853 (order 8, continuous extension of order 7).
+    DormandPrince853(DormandPrince853<STATE_SIZE>),
 }
 
 impl Solver {
@@ -45,6 +50,7 @@ impl Solver {
         match self {
             Solver::DormandPrince45(solver) => solver.statistics(),
             Solver::RungeKutta4(solver) => solver.statistics(),
+            Solver::DormandPrince853(solver) => solver.statistics(),
         }
     }
 }
@@ -266,6 +272,27 @@ fn platform_of(state: &[f64; STATE_SIZE]) -> PlatformState {
     PlatformState {
         pose: [state[0], state[1], state[2]],
         velocity: [state[3], state[4], state[5]],
+    }
+}
+
+/// One communication step of an adaptive method: interpolating across the
+/// end time or landing on it.
+fn advance_adaptive<M: Method<STATE_SIZE>>(
+    solver: &mut EmbeddedRungeKutta<M, STATE_SIZE>,
+    system: &StepDynamics<'_>,
+    time: f64,
+    state: &mut [f64; STATE_SIZE],
+    t_end: f64,
+    unchanged: bool,
+    interpolating: bool,
+) -> Result<(), SolverError<RangeError>> {
+    if unchanged {
+        solver.system_unchanged();
+    }
+    if interpolating {
+        solver.advance_interpolating(system, time, state, t_end)
+    } else {
+        solver.advance(system, time, state, t_end)
     }
 }
 
@@ -544,7 +571,7 @@ impl Simulation {
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
         let unchanged = std::mem::replace(&mut self.system_unchanged, true);
         let interpolating = unchanged && self.base_settings.interpolate;
-        let landing = matches!(self.solver, Solver::DormandPrince45(_)) && !interpolating;
+        let landing = !matches!(self.solver, Solver::RungeKutta4(_)) && !interpolating;
         let system = StepDynamics {
             isolator: &self.isolator,
             trajectory: &self.trajectory,
@@ -554,16 +581,24 @@ impl Simulation {
             step_end: landing.then(|| Cell::new(None)),
         };
         let result = match &mut self.solver {
-            Solver::DormandPrince45(solver) => {
-                if unchanged {
-                    solver.system_unchanged();
-                }
-                if interpolating {
-                    solver.advance_interpolating(&system, self.time, &mut self.state, t_end)
-                } else {
-                    solver.advance(&system, self.time, &mut self.state, t_end)
-                }
-            }
+            Solver::DormandPrince45(solver) => advance_adaptive(
+                solver,
+                &system,
+                self.time,
+                &mut self.state,
+                t_end,
+                unchanged,
+                interpolating,
+            ),
+            Solver::DormandPrince853(solver) => advance_adaptive(
+                solver,
+                &system,
+                self.time,
+                &mut self.state,
+                t_end,
+                unchanged,
+                interpolating,
+            ),
             Solver::RungeKutta4(solver) => {
                 solver.advance(&system, self.time, &mut self.state, t_end)
             }
@@ -674,6 +709,10 @@ mod tests {
 
     fn adaptive(rtol: f64, atol: f64) -> Solver {
         Solver::DormandPrince45(DormandPrince45::new(rtol, [atol; STATE_SIZE], 0.1))
+    }
+
+    fn adaptive853(rtol: f64, atol: f64) -> Solver {
+        Solver::DormandPrince853(DormandPrince853::new(rtol, [atol; STATE_SIZE], 0.1))
     }
 
     /// A fixed-step Dormand-Prince run: a tolerance so loose that no step is
@@ -1080,7 +1119,7 @@ mod tests {
     fn interpolating_across_communication_points_agrees_within_the_tolerance_at_fewer_evaluations()
     {
         let isolator = Isolator::new(Parameters::default()).unwrap();
-        let run = |interpolate: bool| {
+        let run = |interpolate: bool, solver: Solver| {
             let base = BaseSettings {
                 interpolate,
                 ..settings([0.35e-3, 0.225e-3, 0.01])
@@ -1088,7 +1127,7 @@ mod tests {
             let (mut simulation, _) = Simulation::start(
                 isolator,
                 base,
-                adaptive(1e-8, 1e-10),
+                solver,
                 0.0,
                 BaseInputs::default(),
                 &NO_DERIVATIVES,
@@ -1115,27 +1154,38 @@ mod tests {
             assert_eq!(copy.state, simulation.state);
             (poses, simulation.solver.statistics().rhs_evaluations)
         };
-        let (landing, landing_evaluations) = run(false);
-        let (interpolated, interpolated_evaluations) = run(true);
-        let worst = landing
-            .iter()
-            .zip(&interpolated)
-            .map(|(a, b)| {
-                ((a[0] - b[0]).abs())
-                    .max((a[1] - b[1]).abs())
-                    .max(17e-3 * (a[2] - b[2]).abs())
-            })
-            .fold(0.0, f64::max);
-        // Both within the tolerance of the truth: 1e-8 relative of ~1e-2 m plus 1e-10 absolute.
+        let (landing, landing_evaluations) = run(false, adaptive(1e-8, 1e-10));
+        let mut interpolating_evaluations = Vec::new();
+        for solver in [adaptive(1e-8, 1e-10), adaptive853(1e-8, 1e-10)] {
+            let (interpolated, evaluations) = run(true, solver);
+            let worst = landing
+                .iter()
+                .zip(&interpolated)
+                .map(|(a, b)| {
+                    ((a[0] - b[0]).abs())
+                        .max((a[1] - b[1]).abs())
+                        .max(17e-3 * (a[2] - b[2]).abs())
+                })
+                .fold(0.0, f64::max);
+            // Both within the tolerance of the truth: 1e-8 relative of ~1e-2 m plus 1e-10 absolute.
+            assert!(
+                worst < 1e-9,
+                "interpolated and landing runs differ by {worst:.3e} m"
+            );
+            assert!(
+                (evaluations as f64) < 0.6 * landing_evaluations as f64,
+                "{evaluations} vs {landing_evaluations} evaluations"
+            );
+            eprintln!("landing {landing_evaluations} evaluations, interpolating {evaluations}, difference {worst:.3e} m");
+            interpolating_evaluations.push(evaluations);
+        }
+        // The higher order pays off across communication points.
         assert!(
-            worst < 1e-9,
-            "interpolated and landing runs differ by {worst:.3e} m"
+            interpolating_evaluations[1] < interpolating_evaluations[0],
+            "DOP853 {} vs DOPRI5 {} evaluations",
+            interpolating_evaluations[1],
+            interpolating_evaluations[0]
         );
-        assert!(
-            (interpolated_evaluations as f64) < 0.6 * landing_evaluations as f64,
-            "{interpolated_evaluations} vs {landing_evaluations} evaluations"
-        );
-        eprintln!("landing {landing_evaluations} evaluations, interpolating {interpolated_evaluations}, difference {worst:.3e} m");
     }
 
     fn final_pose(solver: Solver, communication_step: f64) -> [f64; 3] {

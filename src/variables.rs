@@ -47,6 +47,11 @@ pub static SOLVER_METHOD: EnumerationType = EnumerationType {
             2,
             "Classical fixed-step Runge-Kutta 4, the paper's method",
         ),
+        (
+            "DormandPrince853",
+            3,
+            "Adaptive Runge-Kutta 8(5,3) of Hairer (DOP853) with a continuous extension of order 7: far fewer, longer steps at tight tolerances; with interpolateCommunicationPoints the fastest for a smooth excitation",
+        ),
     ],
 };
 
@@ -622,7 +627,7 @@ pub static VARIABLES: [Variable; VARIABLE_COUNT] = [
             1.0e6,
             None,
             Some(1.0),
-            "Most internal steps one doStep may take (each about a microsecond); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end",
+            "Most internal steps one doStep may take (each a few microseconds: 6 evaluations for DormandPrince45, 12-15 for DormandPrince853); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end",
         )
     },
     Variable {

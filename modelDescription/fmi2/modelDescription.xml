@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{cd22c268-f569-8c22-994a-8a3a83b6683b}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="CoupledIsolator" guid="{15b6a57d-60bb-ae6e-5cbc-fa377e854e3b}" description="Compact multi-directionally coupled vibration isolator: rigid platform on four two-rod legs with torsional flexure hinges, quasi-zero stiffness vertically, coupled horizontal and pitch motion (3 DOF X, Y, theta); base motion in, platform motion and base load out" version="0.1.0" generationTool="build-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="CoupledIsolator" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="CoupledIsolator" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
@@ -57,6 +57,7 @@
       <Enumeration>
         <Item name="DormandPrince45" value="1" description="Adaptive embedded Runge-Kutta 5(4) with error control (default)"/>
         <Item name="RungeKutta4" value="2" description="Classical fixed-step Runge-Kutta 4, the paper&apos;s method"/>
+        <Item name="DormandPrince853" value="3" description="Adaptive Runge-Kutta 8(5,3) of Hairer (DOP853) with a continuous extension of order 7: far fewer, longer steps at tight tolerances; with interpolateCommunicationPoints the fastest for a smooth excitation"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="BaseVelocitySource" description="Where the base velocity comes from">
@@ -195,7 +196,7 @@
     <ScalarVariable name="solver.interpolateCommunicationPoints" valueReference="38" description="Adaptive method only: while the inputs leave the base motion unchanged (constant inputs, built-in excitation), step across communication points and take the state there from the continuous extension (order 4) instead of shortening steps to land on each; fewer evaluations at small communication steps" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.maxStepsPerCommunicationStep" valueReference="39" description="Most internal steps one doStep may take (each about a microsecond); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.maxStepsPerCommunicationStep" valueReference="39" description="Most internal steps one doStep may take (each a few microseconds: 6 evaluations for DormandPrince45, 12-15 for DormandPrince853); a step that needs more is discarded at its last good time, so no request can keep the FMU busy without end" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="baseVelocitySource" valueReference="40" description="Where the base velocity comes from (Automatic: derived from the displacement inputs in Co-Simulation, the velocity inputs in Model Exchange)" causality="parameter" variability="fixed" initial="exact">

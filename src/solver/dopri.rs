@@ -1,4 +1,8 @@
-//! Dormand-Prince 5(4) with a PI step-size controller (Hairer's DOPRI5).
+//! Adaptive embedded Runge-Kutta pairs with a PI step-size controller:
+//! Dormand-Prince 5(4) (Hairer's DOPRI5) and, in [`super::dop853`],
+//! Hairer's DOP853. One driver ([`EmbeddedRungeKutta`]) holds the
+//! controller, the landing and the continuous extension; a [`Method`] gives
+//! the tableau, the error estimate and the dense-output coefficients.
 //!
 //! The step-size proposal and the controller's memory are part of the
 //! integrator's state: they survive [`Integrator::advance`] calls and
@@ -7,7 +11,10 @@
 //! the steps shortened to land on the end times.
 
 use super::{Integrator, OdeSystem, SolverError, Statistics};
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
+use std::fmt::Debug;
+use std::marker::PhantomData;
 
 // Butcher tableau of DOPRI5 (Hairer, Nørsett & Wanner, Solving ODE I, Table 5.2).
 const C2: f64 = 1.0 / 5.0;
@@ -51,16 +58,8 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
-/// PI controller gain on the previous error (Hairer's default `beta`).
-const BETA: f64 = 0.04;
-/// Exponent on the current error: `1/5 - 0.75 * beta`.
-const ALPHA: f64 = 0.2 - 0.75 * BETA;
 /// Safety factor on the proposed step.
 const SAFETY: f64 = 0.9;
-/// Largest shrink of the step after a step (`h_new >= 0.2 h`).
-const MIN_FACTOR: f64 = 0.2;
-/// Largest growth of the step after a step (`h_new <= 10 h`).
-const MAX_FACTOR: f64 = 10.0;
 /// Shrink factor after a step the right-hand side refused or that produced NaN.
 const FAILURE_FACTOR: f64 = 0.25;
 /// Floor on the remembered error norm, and its value before the first step
@@ -73,17 +72,238 @@ const LANDING_SLACK: f64 = 0.01;
 /// longer moves time meaningfully.
 const RELATIVE_MIN_STEP: f64 = 1.0e-14;
 
-/// Adaptive Dormand-Prince 5(4) integrator.
+/// The tolerances a step's error is measured against.
+#[derive(Debug, Clone, Copy)]
+pub struct Tolerances<'a, const N: usize> {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance per component.
+    pub atol: &'a [f64; N],
+}
+
+impl<const N: usize> Tolerances<'_, N> {
+    /// Scale of component `i` over a step from `y` to `y_new`:
+    /// `atol_i + rtol * max(|y_i|, |y_new_i|)`.
+    #[inline(always)]
+    pub fn scale(&self, i: usize, y: &[f64; N], y_new: &[f64; N]) -> f64 {
+        self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs())
+    }
+
+    /// RMS over components of `error_i / scale_i`.
+    #[inline(always)]
+    pub fn rms(&self, error: &[f64; N], y: &[f64; N], y_new: &[f64; N]) -> f64 {
+        if N == 0 {
+            return 0.0;
+        }
+        let mut sum = 0.0;
+        for i in 0..N {
+            let ratio = error[i] / self.scale(i, y, y_new);
+            sum += ratio * ratio;
+        }
+        (sum / N as f64).sqrt()
+    }
+}
+
+/// An embedded Runge-Kutta pair for [`EmbeddedRungeKutta`]: one trial step
+/// with its error norm, the derivative at an accepted step's end, and the
+/// accepted step's continuous extension.
+pub trait Method<const N: usize> {
+    /// Order of the propagated solution: the initial step guess scales as
+    /// `tol^(1/ORDER)`.
+    const ORDER: f64;
+    /// PI controller gain on the previous error norm (Hairer's `beta`).
+    const BETA: f64;
+    /// Controller exponent on the current error norm:
+    /// `1/(q + 1) - 0.75 beta` for an error estimate of order `q`.
+    const ALPHA: f64;
+    /// Largest shrink of the step after an accepted or rejected step.
+    const MIN_FACTOR: f64;
+    /// Largest growth of the step after an accepted step.
+    const MAX_FACTOR: f64;
+    /// What a trial step keeps for the end derivative and the dense output.
+    type Stages;
+    /// The continuous extension of an accepted step.
+    type Dense: DenseOutput<N> + Debug + Clone + PartialEq + Serialize + DeserializeOwned;
+
+    /// Scratch space for [`Method::trial`].
+    fn stages() -> Self::Stages;
+
+    /// One trial step of size `h` from `(t, y)`, given `k1 = f(t, y)`:
+    /// writes the solution to `y_new` and returns the error norm (accepted
+    /// when at most 1). `t_new` is passed separately so the last stages see
+    /// the end time exactly.
+    #[allow(clippy::too_many_arguments)]
+    fn trial<S: OdeSystem<N>>(
+        system: &S,
+        t: f64,
+        t_new: f64,
+        h: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+        tolerances: Tolerances<'_, N>,
+        stages: &mut Self::Stages,
+        y_new: &mut [f64; N],
+        evaluations: &mut u64,
+    ) -> Result<f64, S::Error>;
+
+    /// `f(t_new, y_new)` of a step whose error passed: the next step's first
+    /// stage (a stage of the trial already for a method with FSAL).
+    fn end_derivative<S: OdeSystem<N>>(
+        system: &S,
+        t_new: f64,
+        y_new: &[f64; N],
+        stages: &mut Self::Stages,
+        derivative: &mut [f64; N],
+        evaluations: &mut u64,
+    ) -> Result<(), S::Error>;
+
+    /// The continuous extension of the accepted step from `(t, y)` to
+    /// `(t + h, y_new)`, after [`Method::end_derivative`] wrote `k_new`.
+    #[allow(clippy::too_many_arguments)]
+    fn dense<S: OdeSystem<N>>(
+        system: &S,
+        t: f64,
+        h: f64,
+        y: &[f64; N],
+        y_new: &[f64; N],
+        k1: &[f64; N],
+        k_new: &[f64; N],
+        stages: &mut Self::Stages,
+        evaluations: &mut u64,
+    ) -> Result<Self::Dense, S::Error>;
+}
+
+/// Dormand-Prince 5(4), Hairer's DOPRI5: 7 stages, the last at the step's
+/// end and reused as the next step's first (FSAL), a continuous extension
+/// of order 4 at no extra evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dopri5;
+
+/// The DOPRI5 stages a trial keeps: `f` at the step's end and the fourth
+/// dense-output coefficient.
+pub struct Dopri5Stages<const N: usize> {
+    end_derivative: [f64; N],
+    quartic: [f64; N],
+}
+
+impl<const N: usize> Method<N> for Dopri5 {
+    const ORDER: f64 = 5.0;
+    const BETA: f64 = 0.04;
+    const ALPHA: f64 = 0.2 - 0.75 * 0.04;
+    const MIN_FACTOR: f64 = 0.2;
+    const MAX_FACTOR: f64 = 10.0;
+    type Stages = Dopri5Stages<N>;
+    type Dense = DenseStep<N, 4>;
+
+    fn stages() -> Dopri5Stages<N> {
+        Dopri5Stages {
+            end_derivative: [0.0; N],
+            quartic: [0.0; N],
+        }
+    }
+
+    #[inline]
+    fn trial<S: OdeSystem<N>>(
+        system: &S,
+        t: f64,
+        t_new: f64,
+        h: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+        tolerances: Tolerances<'_, N>,
+        stages: &mut Dopri5Stages<N>,
+        y_new: &mut [f64; N],
+        evaluations: &mut u64,
+    ) -> Result<f64, S::Error> {
+        let mut error = [0.0; N];
+        trial_step(
+            system,
+            t,
+            t_new,
+            h,
+            y,
+            k1,
+            y_new,
+            &mut stages.end_derivative,
+            &mut error,
+            &mut stages.quartic,
+            evaluations,
+        )?;
+        Ok(tolerances.rms(&error, y, y_new))
+    }
+
+    #[inline]
+    fn end_derivative<S: OdeSystem<N>>(
+        _system: &S,
+        _t_new: f64,
+        _y_new: &[f64; N],
+        stages: &mut Dopri5Stages<N>,
+        derivative: &mut [f64; N],
+        _evaluations: &mut u64,
+    ) -> Result<(), S::Error> {
+        *derivative = stages.end_derivative;
+        Ok(())
+    }
+
+    #[inline]
+    fn dense<S: OdeSystem<N>>(
+        _system: &S,
+        t: f64,
+        h: f64,
+        y: &[f64; N],
+        y_new: &[f64; N],
+        k1: &[f64; N],
+        k_new: &[f64; N],
+        stages: &mut Dopri5Stages<N>,
+        _evaluations: &mut u64,
+    ) -> Result<DenseStep<N, 4>, S::Error> {
+        let [difference, bspline, cubic] = hermite_terms(h, y, y_new, k1, k_new);
+        Ok(DenseStep::new(
+            t,
+            h,
+            y,
+            [difference, bspline, cubic, stages.quartic],
+            y_new,
+            k_new,
+        ))
+    }
+}
+
+/// The first three coefficients of Hairer's continuous extensions (`contd5`,
+/// `contd8`): `y_new - y`, `h f(t, y) - (y_new - y)` and
+/// `(y_new - y) - h f(t + h, y_new) - (h f(t, y) - (y_new - y))`.
+#[inline(always)]
+pub(super) fn hermite_terms<const N: usize>(
+    h: f64,
+    y: &[f64; N],
+    y_new: &[f64; N],
+    k1: &[f64; N],
+    k_new: &[f64; N],
+) -> [[f64; N]; 3] {
+    let mut difference = [0.0; N];
+    let mut bspline = [0.0; N];
+    let mut cubic = [0.0; N];
+    for i in 0..N {
+        difference[i] = y_new[i] - y[i];
+        bspline[i] = h * k1[i] - difference[i];
+        cubic[i] = difference[i] - h * k_new[i] - bspline[i];
+    }
+    [difference, bspline, cubic]
+}
+
+/// Adaptive embedded Runge-Kutta integrator of method `M`.
 ///
-/// Error norm: RMS over components of `err_i / (atol_i + rtol * max(|y_i|,
-/// |y_new_i|))`; a step is accepted when the norm is at most 1.
+/// Error norm: the method's (for DOPRI5 the RMS over components of `err_i /
+/// (atol_i + rtol * max(|y_i|, |y_new_i|))`); a step is accepted when the
+/// norm is at most 1.
 ///
 /// Invalid settings (non-positive or non-finite tolerances or steps) are not
 /// rejected by the constructors but by [`Integrator::advance`], which returns
 /// [`SolverError::InvalidArguments`]; a deserialized copy is checked the
 /// same way.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct DormandPrince45<const N: usize> {
+#[serde(bound = "")]
+pub struct EmbeddedRungeKutta<M: Method<N>, const N: usize> {
     rtol: f64,
     #[serde(with = "fixed_array")]
     atol: [f64; N],
@@ -100,22 +320,27 @@ pub struct DormandPrince45<const N: usize> {
     /// and it starts from exactly this time and state.
     #[serde(default)]
     last_end: Option<StepEnd<N>>,
-    /// Set by [`DormandPrince45::system_unchanged`] for the next call only.
+    /// Set by [`EmbeddedRungeKutta::system_unchanged`] for the next call only.
     #[serde(default)]
     system_unchanged: bool,
-    /// The last step taken by [`DormandPrince45::advance_interpolating`],
+    /// The last step taken by [`EmbeddedRungeKutta::advance_interpolating`],
     /// which may reach beyond the time it returned at.
     #[serde(default)]
-    dense: Option<DenseStep<N>>,
+    dense: Option<M::Dense>,
     /// Most steps (accepted and rejected) one call may take.
     #[serde(default = "unlimited")]
     max_steps_per_call: u64,
     /// Whether the fixed settings (tolerances, step limits) passed
-    /// [`DormandPrince45::validate`] already: they change only in the
+    /// [`EmbeddedRungeKutta::validate`] already: they change only in the
     /// builders, which clear this. A deserialized copy checks them again.
     #[serde(skip)]
     settings_valid: Checked,
+    #[serde(skip)]
+    method: PhantomData<M>,
 }
+
+/// Adaptive Dormand-Prince 5(4) integrator.
+pub type DormandPrince45<const N: usize> = EmbeddedRungeKutta<Dopri5, N>;
 
 /// A validation already done; equal to any other (a cache, not data).
 #[derive(Debug, Clone, Copy, Default)]
@@ -141,7 +366,7 @@ struct StepEnd<const N: usize> {
     derivative: [f64; N],
 }
 
-impl<const N: usize> DormandPrince45<N> {
+impl<M: Method<N>, const N: usize> EmbeddedRungeKutta<M, N> {
     /// Integrator with relative tolerance `rtol`, per-component absolute
     /// tolerances `atol` (each must be `> 0`) and largest step `max_step`
     /// (`f64::INFINITY` for none).
@@ -159,9 +384,9 @@ impl<const N: usize> DormandPrince45<N> {
             dense: None,
             max_steps_per_call: u64::MAX,
             settings_valid: Checked(false),
+            method: PhantomData,
         }
     }
-
     /// Limits the steps (accepted and rejected) one call may take; a call
     /// that needs more ends in [`SolverError::TooManySteps`] at its last
     /// accepted step.
@@ -248,7 +473,7 @@ impl<const N: usize> DormandPrince45<N> {
         Ok(())
     }
 
-    /// The checks of [`DormandPrince45::validate`] on the fixed settings.
+    /// The checks of [`EmbeddedRungeKutta::validate`] on the fixed settings.
     fn validate_settings(&self) -> Result<(), &'static str> {
         if !(self.rtol >= 0.0 && self.rtol.is_finite()) {
             return Err("relative tolerance must be finite and >= 0");
@@ -268,21 +493,6 @@ impl<const N: usize> DormandPrince45<N> {
     #[inline]
     fn effective_min_step(&self, t: f64) -> f64 {
         self.min_step.max(RELATIVE_MIN_STEP * t.abs().max(1.0))
-    }
-
-    /// RMS error norm of the error estimate against the tolerances.
-    #[inline]
-    fn error_norm(&self, error: &[f64; N], y: &[f64; N], y_new: &[f64; N]) -> f64 {
-        if N == 0 {
-            return 0.0;
-        }
-        let mut sum = 0.0;
-        for i in 0..N {
-            let scale = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
-            let ratio = error[i] / scale;
-            sum += ratio * ratio;
-        }
-        (sum / N as f64).sqrt()
     }
 
     /// RMS norm of `v` scaled by the tolerances at `y` (for the initial guess).
@@ -337,7 +547,7 @@ impl<const N: usize> DormandPrince45<N> {
         let h1 = if d12 <= 1.0e-15 || !d12.is_finite() {
             (h0 * 1.0e-3).max(1.0e-6)
         } else {
-            (0.01 / d12).powf(0.2)
+            (0.01 / d12).powf(1.0 / M::ORDER)
         };
         (100.0 * h0).min(h1).min(self.max_step)
     }
@@ -354,9 +564,9 @@ impl<const N: usize> DormandPrince45<N> {
         t: f64,
     ) -> f64 {
         self.statistics.accepted_steps += 1;
-        let current = norm.powf(ALPHA);
-        let factor = (current / self.previous_error_norm.powf(BETA) / SAFETY)
-            .clamp(1.0 / MAX_FACTOR, 1.0 / MIN_FACTOR);
+        let current = norm.powf(M::ALPHA);
+        let factor = (current / self.previous_error_norm.powf(M::BETA) / SAFETY)
+            .clamp(1.0 / M::MAX_FACTOR, 1.0 / M::MIN_FACTOR);
         let mut h_next = (h_step / factor).min(self.max_step);
         if previous_rejected {
             h_next = h_next.min(h_step);
@@ -387,7 +597,7 @@ impl<const N: usize> DormandPrince45<N> {
         let min_step = self.effective_min_step(t);
         match rejection {
             Rejection::Tolerance(norm) => {
-                let shrink = (norm.powf(ALPHA) / SAFETY).min(1.0 / MIN_FACTOR);
+                let shrink = (norm.powf(M::ALPHA) / SAFETY).min(1.0 / M::MIN_FACTOR);
                 let h = h_step / shrink;
                 if h < min_step {
                     return Err(SolverError::StepSizeTooSmall { time: t, step: h });
@@ -411,14 +621,64 @@ impl<const N: usize> DormandPrince45<N> {
         }
     }
 
+    /// One trial step from `(t, y)` and its verdict: the error norm when
+    /// the step is accepted (then `y_new` and `k_new = f(t_new, y_new)` are
+    /// written), or why it is rejected.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t: f64,
+        t_new: f64,
+        h: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+        stages: &mut M::Stages,
+        y_new: &mut [f64; N],
+        k_new: &mut [f64; N],
+    ) -> Result<f64, Rejection<S::Error>> {
+        let tolerances = Tolerances {
+            rtol: self.rtol,
+            atol: &self.atol,
+        };
+        let evaluations = &mut self.statistics.rhs_evaluations;
+        let norm = M::trial(
+            system,
+            t,
+            t_new,
+            h,
+            y,
+            k1,
+            tolerances,
+            stages,
+            y_new,
+            evaluations,
+        )
+        .map_err(Rejection::Rhs)?;
+        if !norm.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
+            return Err(Rejection::NonFinite);
+        }
+        if norm > 1.0 {
+            return Err(Rejection::Tolerance(norm));
+        }
+        M::end_derivative(system, t_new, y_new, stages, k_new, evaluations)
+            .map_err(Rejection::Rhs)?;
+        if !k_new.iter().all(|v| v.is_finite()) {
+            return Err(Rejection::NonFinite);
+        }
+        Ok(norm)
+    }
+
     /// Like [`Integrator::advance`], but steps freely across `t_end` and
     /// returns the state there from the step's continuous extension (order
-    /// 4) instead of shortening a step to land on it. When the next call
-    /// declares the system unchanged ([`Self::system_unchanged`]) and starts
-    /// at the time and state this one returned, it goes on from the end of
-    /// that step, often without a single evaluation. Much cheaper when the
-    /// end times are closer than the steps the tolerance allows; only valid
-    /// while the system does not change between calls (the caller's promise).
+    /// 4 for DOPRI5, 7 for DOP853) instead of shortening a step to land on
+    /// it. When the next call declares the system unchanged
+    /// ([`Self::system_unchanged`]) and starts at the time and state this
+    /// one returned, it goes on from the end of that step, often without a
+    /// single evaluation. Much cheaper when the end times are closer than
+    /// the steps the tolerance allows; only valid while the system does not
+    /// change between calls (the caller's promise).
     pub fn advance_interpolating<S: OdeSystem<N>>(
         &mut self,
         system: &S,
@@ -436,7 +696,7 @@ impl<const N: usize> DormandPrince45<N> {
         // taken, and the call starts where the last one returned.
         if unchanged {
             if let Some(step) = &mut self.dense {
-                if step.start <= t_start
+                if step.start() <= t_start
                     && t_start <= step.end()
                     && t_end <= step.end()
                     && step.passes_through(t_start, y)
@@ -455,14 +715,14 @@ impl<const N: usize> DormandPrince45<N> {
         let continued = match dense {
             Some(step)
                 if unchanged
-                    && step.start <= t_start
+                    && step.start() <= t_start
                     && t_start <= step.end()
                     && step.passes_through(t_start, y) =>
             {
                 // (t_end inside the step was handled above.)
                 t = step.end();
-                state = step.end_state;
-                k1 = step.end_derivative;
+                state = *step.end_state();
+                k1 = *step.end_derivative();
                 true
             }
             _ => false,
@@ -489,7 +749,8 @@ impl<const N: usize> DormandPrince45<N> {
         };
         h = h.min(self.max_step);
         let mut previous_rejected = false;
-        let (mut y_new, mut k7, mut error, mut quartic) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        let (mut y_new, mut k_new) = ([0.0; N], [0.0; N]);
+        let mut stages = M::stages();
         let mut steps = 0;
         loop {
             if steps == self.max_steps_per_call {
@@ -498,52 +759,62 @@ impl<const N: usize> DormandPrince45<N> {
             }
             steps += 1;
             let t_new = t + h;
-            let outcome = trial_step(
-                system,
-                t,
-                t_new,
-                h,
-                &state,
-                &k1,
-                &mut y_new,
-                &mut k7,
-                &mut error,
-                &mut quartic,
-                &mut self.statistics.rhs_evaluations,
-            );
-            let rejection = match outcome {
-                Err(rhs_error) => Rejection::Rhs(rhs_error),
-                Ok(()) => {
-                    let norm = self.error_norm(&error, &state, &y_new);
-                    if !norm.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
-                        Rejection::NonFinite
-                    } else if norm > 1.0 {
-                        Rejection::Tolerance(norm)
-                    } else {
-                        let step = DenseStep::new(t, h, &state, &y_new, &k1, &k7, &quartic);
-                        let h_next = self.accept(norm, h, h, previous_rejected, t_new);
-                        previous_rejected = false;
-                        t = t_new;
-                        state = y_new;
-                        k1 = k7;
-                        if t >= t_end {
-                            let mut step = step;
-                            *y = step.at_returned(t_end);
-                            self.dense = Some(step);
-                            return Ok(());
-                        }
-                        h = h_next;
-                        continue;
+            let verdict = self
+                .attempt(
+                    system,
+                    t,
+                    t_new,
+                    h,
+                    &state,
+                    &k1,
+                    &mut stages,
+                    &mut y_new,
+                    &mut k_new,
+                )
+                .and_then(|norm| {
+                    // Only the step that reaches t_end needs its extension.
+                    if t_new < t_end {
+                        return Ok((norm, None));
                     }
+                    let evaluations = &mut self.statistics.rhs_evaluations;
+                    M::dense(
+                        system,
+                        t,
+                        h,
+                        &state,
+                        &y_new,
+                        &k1,
+                        &k_new,
+                        &mut stages,
+                        evaluations,
+                    )
+                    .map(|step| (norm, Some(step)))
+                    .map_err(Rejection::Rhs)
+                });
+            match verdict {
+                Ok((norm, dense)) => {
+                    let h_next = self.accept(norm, h, h, previous_rejected, t_new);
+                    previous_rejected = false;
+                    t = t_new;
+                    state = y_new;
+                    k1 = k_new;
+                    if let Some(mut step) = dense {
+                        *y = step.at_returned(t_end);
+                        self.dense = Some(step);
+                        return Ok(());
+                    }
+                    h = h_next;
                 }
-            };
-            previous_rejected = true;
-            match self.reject(rejection, h, t) {
-                Ok(h_next) => h = h_next,
-                Err(error) => {
-                    // The last good state: the end of the last accepted step.
-                    *y = state;
-                    return Err(error);
+                Err(rejection) => {
+                    previous_rejected = true;
+                    match self.reject(rejection, h, t) {
+                        Ok(h_next) => h = h_next,
+                        Err(error) => {
+                            // The last good state: the end of the last accepted step.
+                            *y = state;
+                            return Err(error);
+                        }
+                    }
                 }
             }
         }
@@ -622,28 +893,42 @@ fn trial_step<const N: usize, S: OdeSystem<N>>(
     Ok(())
 }
 
-/// One accepted step with its continuous extension, so that states inside it
+/// The continuous extension of one accepted step, so that states inside it
 /// can be read without stepping there.
+pub trait DenseOutput<const N: usize> {
+    /// Time at the start of the step.
+    fn start(&self) -> f64;
+    /// Time at the end of the step.
+    fn end(&self) -> f64;
+    /// State at the end of the step.
+    fn end_state(&self) -> &[f64; N];
+    /// `f` at the end of the step (the next step's first stage).
+    fn end_derivative(&self) -> &[f64; N];
+    /// The state at `t` inside the step; exactly the end state at its end.
+    fn at(&self, t: f64) -> [f64; N];
+    /// [`DenseOutput::at`], remembered for [`DenseOutput::passes_through`].
+    fn at_returned(&mut self, t: f64) -> [f64; N];
+    /// Whether `self.at(t) == *y`, from the cache when `t` is the time last returned.
+    fn passes_through(&self, t: f64, y: &[f64; N]) -> bool;
+}
+
+/// A step's continuous extension in Hairer's form with `K` coefficient
+/// vectors `F_0 .. F_(K-1)`: at `theta = (t - start) / step`,
+/// `y = y0 + theta (F_0 + (1 - theta) (F_1 + theta (F_2 + (1 - theta) (...))))`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct DenseStep<const N: usize> {
+pub struct DenseStep<const N: usize, const K: usize> {
     start: f64,
     step: f64,
     #[serde(with = "fixed_array")]
     start_state: [f64; N],
-    #[serde(with = "fixed_array")]
-    difference: [f64; N],
-    #[serde(with = "fixed_array")]
-    bspline: [f64; N],
-    #[serde(with = "fixed_array")]
-    cubic: [f64; N],
-    #[serde(with = "fixed_array")]
-    quartic: [f64; N],
+    #[serde(with = "fixed_rows")]
+    coefficients: [[f64; N]; K],
     #[serde(with = "fixed_array")]
     end_state: [f64; N],
     /// `f` at the end (the next step's first stage).
     #[serde(with = "fixed_array")]
     end_derivative: [f64; N],
-    /// The last state [`DenseStep::at_returned`] gave, and its time: a
+    /// The last state [`DenseOutput::at_returned`] gave, and its time: a
     /// cache of `at`, so the next call can check that it starts there
     /// without evaluating the polynomial again. Not part of the value.
     #[serde(skip)]
@@ -666,59 +951,47 @@ impl<const N: usize> PartialEq for Returned<N> {
     }
 }
 
-impl<const N: usize> DenseStep<N> {
-    #[allow(clippy::too_many_arguments)]
-    fn new(
+impl<const N: usize, const K: usize> DenseStep<N, K> {
+    /// The step from `(start, y0)` over `step` to `(start + step, y1)` with
+    /// `f(start + step, y1) = k1_end` and the extension's coefficients.
+    pub(super) fn new(
         start: f64,
         step: f64,
         y0: &[f64; N],
+        coefficients: [[f64; N]; K],
         y1: &[f64; N],
-        k1: &[f64; N],
-        k7: &[f64; N],
-        quartic: &[f64; N],
+        k1_end: &[f64; N],
     ) -> Self {
-        let mut difference = [0.0; N];
-        let mut bspline = [0.0; N];
-        let mut cubic = [0.0; N];
-        for i in 0..N {
-            difference[i] = y1[i] - y0[i];
-            bspline[i] = step * k1[i] - difference[i];
-            cubic[i] = difference[i] - step * k7[i] - bspline[i];
-        }
         Self {
             start,
             step,
             start_state: *y0,
-            difference,
-            bspline,
-            cubic,
-            quartic: *quartic,
+            coefficients,
             end_state: *y1,
-            end_derivative: *k7,
+            end_derivative: *k1_end,
             returned: Returned::default(),
         }
     }
+}
 
-    /// [`DenseStep::at`], remembered for [`DenseStep::passes_through`].
-    fn at_returned(&mut self, t: f64) -> [f64; N] {
-        let y = self.at(t);
-        self.returned = Returned(Some((t, y)));
-        y
-    }
-
-    /// Whether `self.at(t) == *y`, from the cache when `t` is the time last returned.
-    fn passes_through(&self, t: f64, y: &[f64; N]) -> bool {
-        match &self.returned.0 {
-            Some((time, state)) if *time == t => state == y,
-            _ => self.at(t) == *y,
-        }
+impl<const N: usize, const K: usize> DenseOutput<N> for DenseStep<N, K> {
+    fn start(&self) -> f64 {
+        self.start
     }
 
     fn end(&self) -> f64 {
         self.start + self.step
     }
 
-    /// The state at `t` inside the step; exactly the end state at its end.
+    fn end_state(&self) -> &[f64; N] {
+        &self.end_state
+    }
+
+    fn end_derivative(&self) -> &[f64; N] {
+        &self.end_derivative
+    }
+
+    #[inline]
     fn at(&self, t: f64) -> [f64; N] {
         if t == self.end() {
             return self.end_state;
@@ -727,14 +1000,27 @@ impl<const N: usize> DenseStep<N> {
         let theta1 = 1.0 - theta;
         let mut y = [0.0; N];
         for i in 0..N {
-            y[i] = self.start_state[i]
-                + theta
-                    * (self.difference[i]
-                        + theta1
-                            * (self.bspline[i]
-                                + theta * (self.cubic[i] + theta1 * self.quartic[i])));
+            let mut nested = self.coefficients[K - 1][i];
+            for j in (0..K - 1).rev() {
+                let weight = if j % 2 == 0 { theta1 } else { theta };
+                nested = self.coefficients[j][i] + weight * nested;
+            }
+            y[i] = self.start_state[i] + theta * nested;
         }
         y
+    }
+
+    fn at_returned(&mut self, t: f64) -> [f64; N] {
+        let y = self.at(t);
+        self.returned = Returned(Some((t, y)));
+        y
+    }
+
+    fn passes_through(&self, t: f64, y: &[f64; N]) -> bool {
+        match &self.returned.0 {
+            Some((time, state)) if *time == t => state == y,
+            _ => self.at(t) == *y,
+        }
     }
 }
 
@@ -747,7 +1033,7 @@ enum Rejection<E> {
     Tolerance(f64),
 }
 
-impl<const N: usize> Integrator<N> for DormandPrince45<N> {
+impl<M: Method<N>, const N: usize> Integrator<N> for EmbeddedRungeKutta<M, N> {
     fn advance<S: OdeSystem<N>>(
         &mut self,
         system: &S,
@@ -787,10 +1073,8 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
 
         let mut t = t_start;
         let mut previous_rejected = false;
-        let mut y_new = [0.0; N];
-        let mut k7 = [0.0; N];
-        let mut error = [0.0; N];
-        let mut dense = [0.0; N];
+        let (mut y_new, mut k_new) = ([0.0; N], [0.0; N]);
+        let mut stages = M::stages();
         self.dense = None;
 
         let mut steps = 0;
@@ -812,51 +1096,38 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
                 (half, t + half, false)
             };
 
-            let outcome = trial_step(
+            match self.attempt(
                 system,
                 t,
                 t_new,
                 h_step,
                 y,
                 &k1,
+                &mut stages,
                 &mut y_new,
-                &mut k7,
-                &mut error,
-                &mut dense,
-                &mut self.statistics.rhs_evaluations,
-            );
-            let rejection = match outcome {
-                Err(rhs_error) => Rejection::Rhs(rhs_error),
-                Ok(()) => {
-                    let norm = self.error_norm(&error, y, &y_new);
-                    if !norm.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
-                        Rejection::NonFinite
-                    } else if norm > 1.0 {
-                        Rejection::Tolerance(norm)
-                    } else {
-                        // Accepted.
-                        *y = y_new;
-                        k1 = k7;
-                        t = t_new;
-
-                        h = self.accept(norm, h_step, h, previous_rejected, t);
-                        previous_rejected = false;
-                        if lands {
-                            self.last_end = Some(StepEnd {
-                                time: t_end,
-                                state: *y,
-                                derivative: k1,
-                            });
-                            return Ok(());
-                        }
-                        continue;
+                &mut k_new,
+            ) {
+                Ok(norm) => {
+                    *y = y_new;
+                    k1 = k_new;
+                    t = t_new;
+                    h = self.accept(norm, h_step, h, previous_rejected, t);
+                    previous_rejected = false;
+                    if lands {
+                        self.last_end = Some(StepEnd {
+                            time: t_end,
+                            state: *y,
+                            derivative: k1,
+                        });
+                        return Ok(());
                     }
                 }
-            };
-
-            // Rejected: y, t, k1 and the persistent state are unchanged.
-            previous_rejected = true;
-            h = self.reject(rejection, h_step, t)?;
+                Err(rejection) => {
+                    // y, t, k1 and the persistent state are unchanged.
+                    previous_rejected = true;
+                    h = self.reject(rejection, h_step, t)?;
+                }
+            }
         }
     }
 
@@ -864,7 +1135,6 @@ impl<const N: usize> Integrator<N> for DormandPrince45<N> {
         self.statistics
     }
 }
-
 /// Serde for `[f64; N]` (serde derives arrays only up to 32 and not for a
 /// const-generic length): a sequence of N floats, length-checked on reading.
 mod fixed_array {
@@ -914,6 +1184,68 @@ mod fixed_array {
     }
 }
 
+/// Serde for `[[f64; N]; K]`: a tuple of K sequences of N floats, each
+/// length-checked on reading.
+mod fixed_rows {
+    use core::fmt;
+    use serde::de::{Error, SeqAccess, Visitor};
+    use serde::ser::SerializeTuple;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    struct Row<'a, const N: usize>(&'a [f64; N]);
+
+    impl<const N: usize> Serialize for Row<'_, N> {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            super::fixed_array::serialize(self.0, serializer)
+        }
+    }
+
+    struct OwnedRow<const N: usize>([f64; N]);
+
+    impl<'de, const N: usize> Deserialize<'de> for OwnedRow<N> {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            super::fixed_array::deserialize(deserializer).map(OwnedRow)
+        }
+    }
+
+    pub fn serialize<S: Serializer, const N: usize, const K: usize>(
+        rows: &[[f64; N]; K],
+        serializer: S,
+    ) -> Result<S::Ok, S::Error> {
+        let mut tuple = serializer.serialize_tuple(K)?;
+        for row in rows {
+            tuple.serialize_element(&Row(row))?;
+        }
+        tuple.end()
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>, const N: usize, const K: usize>(
+        deserializer: D,
+    ) -> Result<[[f64; N]; K], D::Error> {
+        struct RowsVisitor<const N: usize, const K: usize>;
+
+        impl<'de, const N: usize, const K: usize> Visitor<'de> for RowsVisitor<N, K> {
+            type Value = [[f64; N]; K];
+
+            fn expecting(&self, formatter: &mut fmt::Formatter) -> fmt::Result {
+                write!(formatter, "{K} sequences of {N} floats")
+            }
+
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+                let mut rows = [[0.0; N]; K];
+                for (index, row) in rows.iter_mut().enumerate() {
+                    *row = seq
+                        .next_element::<OwnedRow<N>>()?
+                        .ok_or_else(|| A::Error::invalid_length(index, &self))?
+                        .0;
+                }
+                Ok(rows)
+            }
+        }
+
+        deserializer.deserialize_tuple(K, RowsVisitor::<N, K>)
+    }
+}
 #[cfg(test)]
 mod tests {
     use super::super::test_problems::*;

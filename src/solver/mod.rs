@@ -10,12 +10,16 @@
 //!   lands exactly on the requested end time.
 //! - [`Rk4`]: the classical fixed-step fourth-order method the paper uses.
 
+mod dop853;
 mod dopri;
 mod rk4;
 #[cfg(test)]
 mod test_problems;
 
-pub use dopri::DormandPrince45;
+pub use dop853::{Dop853, DormandPrince853};
+pub use dopri::{
+    DenseOutput, DenseStep, Dopri5, DormandPrince45, EmbeddedRungeKutta, Method, Tolerances,
+};
 pub use rk4::Rk4;
 
 use serde::{Deserialize, Serialize};

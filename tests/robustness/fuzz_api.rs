@@ -288,7 +288,8 @@ impl Sequence<'_> {
         let mut ints: Vec<i32> = (0..room).map(|_| integer(rng)).collect();
         let mut longs: Vec<i64> = ints
             .iter()
-            .map(|&i| i64::from(i) * rng.pick(&[1, 1, 1 << 40]))
+            // Wrapping: i32::MIN << 40 overflows i64; any extreme value will do.
+            .map(|&i| i64::from(i).wrapping_mul(rng.pick(&[1, 1, 1 << 40])))
             .collect();
         let mut bytes: Vec<u8> = (0..room).map(|_| rng.pick(&[0u8, 1, 2, 255])).collect();
         let vr_ptr = if null_vr { null() } else { refs.as_ptr() };
