@@ -1,6 +1,7 @@
 """Instructions of the native FMU, load-independent: callgrind of the C loop
 (native_loop.c), counting only fmi2DoStep and fmi2GetReal, on the 60 s sweep
-at rtol 1e-8, atol 1e-10, for the cases BENCHMARKS.md "Before and after" lists.
+at rtol 1e-8, atol 1e-10, for the cases BENCHMARKS.md "Before and after" lists
+(DOPRI5 landing and interpolating, DOP853 interpolating).
 
     .venv/bin/python examples/bench/callgrind_matrix.py [LIB.so] [CASE ...]
 
@@ -34,7 +35,9 @@ def main():
     cases = [("interpolating", 1e-4, []), ("interpolating", 1e-3, []), ("interpolating", 1e-2, []),
              ("interpolating", 1e-3, STATES), ("interpolating", 1e-3, outputs),
              ("landing", 1e-3, []), ("landing", 1e-2, []), ("landing", 1e-3, STATES),
-             ("landing", 1e-3, outputs), ("landing", 1e-4, [])]
+             ("landing", 1e-3, outputs), ("landing", 1e-4, []),
+             ("interpolating, DOP853", 1e-4, []), ("interpolating, DOP853", 1e-3, []),
+             ("interpolating, DOP853", 1e-2, []), ("interpolating, DOP853", 1e-3, STATES)]
     work = pathlib.Path(tempfile.mkdtemp())
     try:
         exe = work / "native_loop"
@@ -43,15 +46,17 @@ def main():
         for i, (mode, step, names) in enumerate(cases):
             if args and str(i) not in args:
                 continue
-            flag = str(vr["solver.interpolateCommunicationPoints"]) if mode == "interpolating" else "-1"
-            loop = [str(exe), lib, md.guid, "60.0", repr(step), "1", "1e-08", "1e-10", "-", flag]
+            flag = str(vr["solver.interpolateCommunicationPoints"]) if mode.startswith("interpolating") else "-1"
+            # solver.method = DormandPrince853 (3) for the DOP853 cases.
+            method = [str(vr["solver.method"]), "3"] if mode.endswith("DOP853") else ["-1", "0"]
+            loop = [str(exe), lib, md.guid, "60.0", repr(step), "1", "1e-08", "1e-10", "-", flag] + method
             loop += [str(vr[n]) for n in PARAMS] + [str(vr[n]) for n in names]
             out = work / "callgrind.out"
             subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
                             "--toggle-collect=fmi2DoStep", "--toggle-collect=fmi2GetReal"] + loop,
                            check=True, capture_output=True)
             total = int(re.search(r"^(?:summary|totals):\s+(\d+)", out.read_text(), re.M).group(1))
-            print(f"{i} {mode:13} {step * 1e3:g} ms, {len(names):2} outputs read per step: {total / 1e6:9.1f} M",
+            print(f"{i:2} {mode:21} {step * 1e3:g} ms, {len(names):2} outputs read per step: {total / 1e6:9.1f} M",
                   flush=True)
     finally:
         shutil.rmtree(work)

@@ -8,34 +8,41 @@ targets of issue 5 (met or not) and the other numbers.
     scripts/build-fmus.sh && .venv/bin/python examples/bench/compare.py --no-build
     .venv/bin/python examples/bench/compare.py --quick      # about a minute, not the measurement
 
-The native FMU runs in both of its modes: "landing" (the default: the adaptive
-solver lands on every communication point) and "interpolating"
+The native FMU runs in three configurations: "landing" (the default: the
+adaptive DOPRI5 lands on every communication point), "interpolating"
 (solver.interpolateCommunicationPoints = true: it steps across communication
 points and takes the state there from its continuous extension; valid while
-the inputs leave the base motion unchanged, as with the built-in sweep here).
+the inputs leave the base motion unchanged, as with the built-in sweep here)
+and "interpolating, DOP853" (the same with solver.method = DormandPrince853).
 
 Contenders
 - native FMU, no Python in the loop: `cargo bench -p build-fmu --bench fmu`
-  (fmi-rs importer, doStep + 6 outputs, its own median of 5, wall time) and
-  examples/bench/native_loop.c (a 100-line dlopen master, doStep + all 20
-  outputs, tolerances set explicitly; it also records the pose for the accuracy);
-- the FMU through fmpy: simulate_fmu(output_interval=1e-3), all outputs recorded;
-  the time spent inside the FMU is the sum of the doStep and getReal call times
-  of a low-level FMU2Slave loop calling the raw ctypes functions (fmi_call_logger
-  off), minus the cost of a no-op ctypes call;
+  (fmi-rs importer, doStep + 6 outputs, its own median of 5, wall time, the
+  FMU's default tolerance) and examples/bench/native_loop.c (a 100-line dlopen
+  master, doStep + the 6 states or all 20 outputs, tolerances set explicitly;
+  it also records the pose for the accuracy);
+- the FMU through fmpy: simulate_fmu(output_interval=1e-3), the 6 states
+  recorded (and all 20 outputs, FMI 2.0); the time spent inside the FMU is the
+  sum of the doStep and getReal call times of a low-level FMU2Slave loop
+  calling the raw ctypes functions (fmi_call_logger off), minus the cost of a
+  no-op ctypes call;
 - the NumPy/SciPy model (isolator_numpy.py, solve_ivp DOP853, t_eval every 1 ms);
 - the same model as a pythonfmu FMU (pythonfmu_isolator/), through the same
-  simulate_fmu loop (and, for scale, a naive variant restarting solve_ivp in
-  every doStep).
+  simulate_fmu loop recording the same 6 states (and all its outputs, once;
+  and, for scale, a naive variant restarting solve_ivp in every doStep).
 
 Accuracy: max over X, Y, theta of max |platform pose - reference| / excitation
 amplitude, against the FMU at rtol 1e-12, atol 1e-14 in landing mode (itself
 checked against the NumPy model at rtol 1e-12, atol 1e-14, an independent
-implementation). Every contender runs at the same tolerances, rtol 1e-8 and
-atol 1e-10 (the FMU's defaults), which all of them meet with the 1e-6 target.
+implementation). Every contender must reach the target 1e-6: each runs at the
+loosest rtol of 1e-6 ... 1e-10 (atol = rtol / 100) at which it does on this
+sweep (measured first, every run: the setting a user would pick for this
+accuracy); the table shows each contender's tolerance and the accuracy its
+timed run reached, and the FMU configurations whose matched tolerance is not
+the FMU's default (1e-8) are also timed at the default.
 
 Also: the FMU's cost per simulated second at communication steps of 0.1, 1 and
-10 ms in both modes (C loop, doStep only); memory per instance (1000 instances
+10 ms in every configuration (C loop, doStep only); memory per instance (1000 instances
 in one process, all stepped round-robin and checked against a lone instance);
 the serialized FMU-state size; the cost of one NumPy right-hand side; the load
 averages before and after the run (the machine may be shared: wall times then
@@ -86,7 +93,23 @@ RTOL, ATOL = 1e-8, 1e-10  # the FMU's defaults; every contender uses them
 REF_RTOL, REF_ATOL = 1e-12, 1e-14
 TARGET = 1e-6
 INTERPOLATE = "solver.interpolateCommunicationPoints"
-MODES = {"landing": {INTERPOLATE: False}, "interpolating": {INTERPOLATE: True}}
+METHOD = "solver.method"
+DOP853 = 3  # solver.method = DormandPrince853 (1: DormandPrince45, the default)
+MODES = {"landing": {INTERPOLATE: False}, "interpolating": {INTERPOLATE: True},
+         "interpolating, DOP853": {INTERPOLATE: True, METHOD: DOP853}}
+
+
+GRID = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10)  # the tolerances tried (rtol; atol = rtol / 100)
+
+
+def slug(configuration):
+    """A configuration's name as a JSON key: "interpolating, DOP853" -> "interpolating_dop853"."""
+    return re.sub(r"[^a-z0-9]+", "_", configuration.lower()).strip("_")
+
+
+def loosest(accuracy_by_rtol):
+    """The loosest rtol of GRID whose accuracy meets the target, or None."""
+    return next((r for r in GRID if accuracy_by_rtol.get(f"{r:g}", float("inf")) <= TARGET), None)
 
 
 def tolerances(rtol, atol):
@@ -155,21 +178,23 @@ def start_fmu2(fmu, vr, values):
     for name, value in values.items():
         if isinstance(value, bool):
             fmu.setBoolean([vr[name]], [value])
+        elif isinstance(value, int):
+            fmu.setInteger([vr[name]], [value])
         else:
             fmu.setReal([vr[name]], [value])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
 
 
-def inside_fmu(unzip, md, mode, step=STEP, stop=STOP, read_outputs=True):
-    """Seconds spent in doStep (and getReal of all outputs) over the sweep,
-    timing every call, and the seconds of as many no-op ctypes calls."""
+def inside_fmu(unzip, md, mode, rtol=RTOL, step=STEP, stop=STOP, read_outputs=True, outputs=None):
+    """Seconds spent in doStep (and getReal of `outputs`, default all) over
+    the sweep, timing every call, and the seconds of as many no-op ctypes calls."""
     ll = LowLevel(unzip, md)
-    ll.start({**SWEEP, **tolerances(RTOL, ATOL), **mode})
+    ll.start({**SWEEP, **tolerances(rtol, rtol / 100), **mode})
     fmu = ll.fmu
     do_step = fmu._functions["fmi2DoStep"]
     get_real = fmu._functions["fmi2GetReal"]
-    names = ll.outputs()
+    names = list(outputs) if outputs else ll.outputs()
     refs = (ctypes.c_uint * len(names))(*[ll.vr[n] for n in names])
     values = (ctypes.c_double * len(names))()
     component = fmu.component
@@ -255,8 +280,10 @@ def native_loop(exe, unzip, md, runs, mode, step=STEP, rtol=RTOL, atol=ATOL, out
     else:
         out_names = list(outputs) if outputs else []
     library = pathlib.Path(unzip) / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so"
+    method = mode.get(METHOD)
     args = [str(exe), str(library), md.guid, repr(stop), repr(step), str(runs), repr(rtol), repr(atol),
-            str(pose_file) if pose_file else "-", str(vr[INTERPOLATE]) if mode.get(INTERPOLATE) else "-1"]
+            str(pose_file) if pose_file else "-", str(vr[INTERPOLATE]) if mode.get(INTERPOLATE) else "-1",
+            str(vr[METHOD]) if method is not None else "-1", str(method or 0)]
     args += [str(vr[n]) for n in params] + [str(vr[n]) for n in out_names]
     run = subprocess.run(args, capture_output=True, text=True, check=True)
     times = [tuple(float(x) for x in line.split()) for line in run.stdout.splitlines() if line.strip()]
@@ -443,7 +470,8 @@ def main():
     unzip2 = extract(str(FMU2))
     if INTERPOLATE not in {v.name for v in md2.modelVariables}:
         sys.exit(f"{FMU2} has no {INTERPOLATE}: rebuild it (scripts/build-fmus.sh)")
-    numbers = {"runs": runs, "rtol": RTOL, "atol": ATOL, "quick": args.quick, "load_before": load_before}
+    numbers = {"runs": runs, "quick": args.quick, "load_before": load_before, "grid": list(GRID),
+               "configurations": list(MODES)}
 
     # Reference and its independent check.
     log(f"reference: FMU (landing) at rtol {REF_RTOL:g}, atol {REF_ATOL:g} ...")
@@ -451,102 +479,131 @@ def main():
     log(f"independent check of the reference: NumPy model at rtol {REF_RTOL:g}, atol {REF_ATOL:g} ...")
     numpy_ref = iso.simulate(STOP, STEP, rtol=REF_RTOL, atol=REF_ATOL, method="DOP853")
     numbers["reference_vs_numpy_reference"] = accuracy(numpy_ref, reference)
-    log("the FMU at rtol 1e-6 ... 1e-10 in both modes (tolerance sweep) ...")
+    log("the FMU at rtol 1e-6 ... 1e-10 in every configuration (tolerance sweep) ...")
     numbers["fmu_accuracy_by_rtol"] = {m: {} for m in MODES}
     for m, mode in MODES.items():
-        for rtol in (1e-6, 1e-7, RTOL, 1e-9, 1e-10):
+        for rtol in GRID:
             _, _, r = fmpy_sweep(FMU2, rtol, rtol / 100, output=POSE, start=mode)
             numbers["fmu_accuracy_by_rtol"][m][f"{rtol:g}"] = accuracy(r, reference)
     _, _, r = fmpy_sweep(FMU2, REF_RTOL, REF_ATOL, output=POSE, start=MODES["interpolating"])
     numbers["interpolating_reference_vs_reference"] = accuracy(r, reference)
+    # Every contender at the loosest tolerance of the grid at which it meets the target:
+    # the cheapest setting a user would pick for this accuracy.
+    matched = {m: loosest(numbers["fmu_accuracy_by_rtol"][m]) for m in MODES}
+    numbers["fmu_matched_rtol"] = matched
+    log("the NumPy model from rtol 1e-6 down to the first that meets the target ...")
+    numbers["numpy_accuracy_by_rtol"] = {}
+    numpy_rtol = None
+    for rtol in GRID:
+        r = iso.simulate(STOP, STEP, rtol=rtol, atol=rtol / 100, method="DOP853")
+        numbers["numpy_accuracy_by_rtol"][f"{rtol:g}"] = accuracy(r, reference)
+        if accuracy(r, reference) <= TARGET:
+            numpy_rtol = rtol
+            break
+    if numpy_rtol is None or any(v is None for v in matched.values()):
+        sys.exit(f"a contender meets the target at no tolerance of {GRID}: {numbers}")
+    numbers["numpy_matched_rtol"] = numpy_rtol
 
-    rows = []  # (contender, wall s, CPU s or None, accuracy, note)
-    native = {}  # mode -> (seconds, label) of the native row the targets use
+    rows = []  # (contender, rtol, wall s, CPU s or None, accuracy, note)
+    native = {}  # configuration -> (seconds, label) of the native row the targets use
 
-    # Native: the Rust bench.
+    # Native: the Rust bench (the FMU's default tolerance).
     if not args.no_cargo_bench:
         log("native: cargo bench -p build-fmu --bench fmu ...")
         bench, text = cargo_bench(not args.no_build)
         if bench is None:
             log(f"  not available: {text}")
-            rows.append(("native FMU, fmi-rs importer (cargo bench)", None, None, None, text[:100]))
+            rows.append(("native FMU, fmi-rs importer (cargo bench)", None, None, None, None, text[:100]))
         else:
             numbers["cargo_bench"] = {" ".join(k): v for k, v in bench.items()}
             same = same_binary(unzip2)
             numbers["cargo_bench_same_binary_as_dist"] = same
-            for m in MODES:
+            for m in ("landing", "interpolating"):
                 for fmi in ("fmi2", "fmi3"):
                     t = bench.get((fmi, m, "doStep + 6 outputs"))
                     if t is not None:
-                        rows.append((f"native FMU {fmi[-1]}.0, fmi-rs importer, {m}, doStep + 6 outputs", t, None,
-                                     f"as the C loop, {m}" if same else "n/a (target/release differs from dist/)",
+                        rows.append((f"native FMU {fmi[-1]}.0, fmi-rs importer, {m}, doStep + 6 outputs", RTOL, t,
+                                     None, f"as the C loop, {m}, rtol 1e-8" if same
+                                     else "n/a (target/release differs from dist/)",
                                      "cargo bench, its median of 5, wall time"))
-                if (t := bench.get(("fmi2", m, "doStep + 6 outputs"))) is not None:
-                    native[m] = (t, "fmi-rs importer, FMI 2.0")
 
-    # Native: the C loop on the dist/ binary.
+    # Native: the C loop on the dist/ binary, every configuration at its matched tolerance.
     exe = build_native_loop(work)
-    c_acc = {}
     if exe is not None:
         for m, mode in MODES.items():
-            log(f"native: C loop (dlopen), {m} ...")
-            times, pose = native_loop(exe, unzip2, md2, runs, mode, pose_file=work / "pose.bin")
+            rtol = matched[m]
+            log(f"native: C loop (dlopen), {m}, rtol {rtol:g} ...")
+            times, pose = native_loop(exe, unzip2, md2, runs, mode, rtol=rtol, atol=rtol / 100,
+                                      pose_file=work / "pose.bin")
             wall, cpu = median([w for w, _ in times]), median([c for _, c in times])
-            c_acc[m] = accuracy(pose, reference)
-            rows.append((f"native FMU 2.0, C loop, {m}, doStep + all 20 outputs", wall, cpu, c_acc[m],
+            acc = accuracy(pose, reference)
+            rows.append((f"native FMU 2.0, C loop, {m}, doStep + all 20 outputs", rtol, wall, cpu, acc,
                          f"median of {runs}"))
-            numbers[f"native_c_loop_{m}"] = {"wall": wall, "cpu": cpu, "samples": times}
-            native.setdefault(m, (wall, "C loop"))
-            times, _ = native_loop(exe, unzip2, md2, runs, mode, outputs=STATES)
+            numbers[f"native_c_loop_{slug(m)}"] = {"wall": wall, "cpu": cpu, "samples": times, "rtol": rtol}
+            times, _ = native_loop(exe, unzip2, md2, runs, mode, rtol=rtol, atol=rtol / 100, outputs=STATES)
             wall, cpu = median([w for w, _ in times]), median([c for _, c in times])
-            rows.append((f"native FMU 2.0, C loop, {m}, doStep + 6 state outputs (pose, velocity)", wall, cpu,
-                         c_acc[m], f"median of {runs}; the outputs solve_ivp gives"))
-            numbers[f"native_c_loop_states_{m}"] = {"wall": wall, "cpu": cpu, "samples": times}
-            times, _ = native_loop(exe, unzip2, md2, runs, mode, outputs=False)
-            numbers[f"native_c_loop_dostep_only_{m}"] = {"wall": median([w for w, _ in times]),
-                                                         "cpu": median([c for _, c in times])}
+            rows.append((f"native FMU 2.0, C loop, {m}, doStep + 6 state outputs (pose, velocity)", rtol, wall, cpu,
+                         acc, f"median of {runs}; the outputs solve_ivp gives"))
+            numbers[f"native_c_loop_states_{slug(m)}"] = {"wall": wall, "cpu": cpu, "samples": times, "rtol": rtol}
+            native[m] = (cpu, "C loop")
+            times, _ = native_loop(exe, unzip2, md2, runs, mode, rtol=rtol, atol=rtol / 100, outputs=False)
+            numbers[f"native_c_loop_dostep_only_{slug(m)}"] = {"wall": median([w for w, _ in times]),
+                                                               "cpu": median([c for _, c in times])}
+            if rtol != RTOL:
+                # The same configuration at the common setting, for comparison.
+                times, pose = native_loop(exe, unzip2, md2, runs, mode, outputs=STATES, pose_file=work / "pose.bin")
+                wall, cpu = median([w for w, _ in times]), median([c for _, c in times])
+                rows.append((f"native FMU 2.0, C loop, {m}, doStep + 6 state outputs", RTOL, wall, cpu,
+                             accuracy(pose, reference), f"median of {runs}; at the FMU's default tolerance"))
+                numbers[f"native_c_loop_states_{slug(m)}_default_rtol"] = {"wall": wall, "cpu": cpu,
+                                                                           "samples": times, "rtol": RTOL}
 
-    # The FMU through fmpy.
-    fmpy_times = {}
+    # The FMU through fmpy: recording the 6 states (as every other contender
+    # gives them) and, for FMI 2.0, all 20 outputs.
     for m, mode in MODES.items():
-        for label, fmu in (("2.0", FMU2), ("3.0", FMU3)):
-            log(f"fmpy: simulate_fmu FMI {label}, {m} ...")
+        rtol = matched[m]
+        for label, fmu, output, suffix in (("2.0", FMU2, STATES, ""), ("3.0", FMU3, STATES, ""),
+                                           ("2.0", FMU2, None, "_all_outputs")):
+            what = "all outputs" if output is None else "6 states"
+            log(f"fmpy: simulate_fmu FMI {label}, {m}, rtol {rtol:g}, {what} ...")
             samples, result = [], None
             for _ in range(runs):
-                wall, cpu, result = fmpy_sweep(fmu, RTOL, ATOL, start=mode)
+                wall, cpu, result = fmpy_sweep(fmu, rtol, rtol / 100, start=mode, output=output)
                 samples.append((wall, cpu))
             n_out = len(result.dtype.names) - 1
             wall, cpu = median([w for w, _ in samples]), median([c for _, c in samples])
-            rows.append((f"FMU {label} through fmpy simulate_fmu, {m}", wall, cpu, accuracy(result, reference),
-                         f"{n_out} outputs recorded per step"))
-            fmpy_times[(label, m)] = wall
-            numbers[f"fmpy_fmi{label[0]}_{m}"] = {"wall": wall, "cpu": cpu, "samples": samples}
+            rows.append((f"FMU {label} through fmpy simulate_fmu, {m}, {what}", rtol, wall, cpu,
+                         accuracy(result, reference), f"{n_out} outputs recorded per step"))
+            numbers[f"fmpy_fmi{label[0]}_{slug(m)}{suffix}"] = {"wall": wall, "cpu": cpu, "samples": samples,
+                                                               "rtol": rtol}
     inside = {}
     for m, mode in MODES.items():
         log(f"fmpy: time inside the FMU (low-level loop), {m} ...")
-        samples = [inside_fmu(unzip2, md2, mode) for _ in range(runs)]
+        samples = [inside_fmu(unzip2, md2, mode, rtol=matched[m], outputs=STATES) for _ in range(runs)]
         inside[m] = {"gross": median([g for g, _ in samples]), "net": median([g - n for g, n in samples])}
     numbers["inside_fmu"] = inside
 
     # NumPy / SciPy.
-    log("NumPy/SciPy solve_ivp DOP853 ...")
+    log(f"NumPy/SciPy solve_ivp DOP853, rtol {numpy_rtol:g} ...")
     samples, result = [], None
     for _ in range(runs):
         cpu = time.process_time()
-        result = iso.simulate(STOP, STEP, rtol=RTOL, atol=ATOL, method="DOP853")
+        result = iso.simulate(STOP, STEP, rtol=numpy_rtol, atol=numpy_rtol / 100, method="DOP853")
         samples.append((result["seconds"], time.process_time() - cpu))
     wall, cpu = median([w for w, _ in samples]), median([c for _, c in samples])
-    rows.append(("NumPy + SciPy solve_ivp (DOP853, t_eval every 1 ms)", wall, cpu, accuracy(result, reference),
-                 f"{result['rhs_calls']} rhs calls"))
-    numbers["numpy"] = {"wall": wall, "cpu": cpu, "samples": samples, "rhs_calls": result["rhs_calls"]}
+    rows.append(("NumPy + SciPy solve_ivp (DOP853, t_eval every 1 ms)", numpy_rtol, wall, cpu,
+                 accuracy(result, reference), f"{result['rhs_calls']} rhs calls"))
+    numbers["numpy"] = {"wall": wall, "cpu": cpu, "samples": samples, "rhs_calls": result["rhs_calls"],
+                        "rtol": numpy_rtol}
 
-    # pythonfmu FMU through fmpy.
+    # pythonfmu FMU through fmpy: the NumPy model and integrator, so the NumPy model's tolerance.
     window = min(args.python_fmu_window, STOP)
 
-    def pythonfmu_row(name, start, count):
+    def pythonfmu_row(name, start, count, output=STATES):
         samples, result = [], None
         for _ in range(count):
-            wall, cpu, result = fmpy_sweep(py_fmu, RTOL, ATOL, stop=window, start=start)
+            wall, cpu, result = fmpy_sweep(py_fmu, numpy_rtol, numpy_rtol / 100, stop=window, start=start,
+                                           output=output)
             samples.append((wall * STOP / window, cpu * STOP / window))
         n = len(result)
         acc = accuracy({k: result[k] for k in POSE}, {k: reference[k][:n] for k in POSE})
@@ -554,23 +611,28 @@ def main():
         if window < STOP:
             note += f"; {window:g} s window scaled to 60 s"
         wall, cpu = median([w for w, _ in samples]), median([c for _, c in samples])
-        rows.append((name, wall, cpu, acc, note))
-        return {"wall": wall, "cpu": cpu, "samples": samples}
+        rows.append((name, numpy_rtol, wall, cpu, acc, note))
+        return {"wall": wall, "cpu": cpu, "samples": samples, "rtol": numpy_rtol}
 
     log(f"pythonfmu FMU through fmpy simulate_fmu ({window:g} s) ...")
-    numbers["pythonfmu"] = pythonfmu_row("pythonfmu FMU (same NumPy model) through fmpy simulate_fmu", None, runs)
+    numbers["pythonfmu"] = pythonfmu_row("pythonfmu FMU (same NumPy model) through fmpy simulate_fmu, 6 states",
+                                         None, runs)
+    log(f"pythonfmu FMU through fmpy simulate_fmu, all outputs ({window:g} s) ...")
+    numbers["pythonfmu_all_outputs"] = pythonfmu_row(
+        "pythonfmu FMU (same NumPy model) through fmpy simulate_fmu, all outputs", None, 1, output=None)
     if args.naive_runs > 0:
         log(f"pythonfmu FMU, solve_ivp restarted in every doStep ({window:g} s) ...")
         numbers["pythonfmu_naive"] = pythonfmu_row("pythonfmu FMU, naive: solve_ivp over each step",
                                                    {"solver.restartEachStep": True}, args.naive_runs)
 
-    # Step-size study (C loop, doStep only, both modes).
-    log(f"cost per simulated second at 0.1, 1, 10 ms steps ({study_stop:g} s, both modes) ...")
+    # Step-size study (C loop, doStep only, every configuration at its matched tolerance).
+    log(f"cost per simulated second at 0.1, 1, 10 ms steps ({study_stop:g} s, every configuration) ...")
     per_step = {m: {} for m in MODES}
     if exe is not None:
         for m, mode in MODES.items():
             for h in (1e-4, 1e-3, 1e-2):
-                times, _ = native_loop(exe, unzip2, md2, runs, mode, step=h, outputs=False, stop=study_stop)
+                times, _ = native_loop(exe, unzip2, md2, runs, mode, step=h, rtol=matched[m], atol=matched[m] / 100,
+                                       outputs=False, stop=study_stop)
                 per_step[m][h] = {"wall": median([w for w, _ in times]) / study_stop,
                                   "cpu": median([c for _, c in times]) / study_stop}
     numbers["per_simulated_second"] = {m: {f"{h:g}": v for h, v in d.items()} for m, d in per_step.items()}
@@ -587,82 +649,90 @@ def main():
     # Ratios use CPU time (the process's, of the timed loop) where it is measured: on a shared
     # machine the wall time also counts the time a contender waited for a core.
     def cost(name):
-        entry = numbers[name]
-        return entry["cpu"]
+        return numbers[name]["cpu"]
 
-    base_key = "native_c_loop_states_interpolating" if "native_c_loop_states_interpolating" in numbers else None
-    base = cost(base_key) if base_key else native.get("interpolating", (None, ""))[0]
+    fastest = min(native, key=lambda m: native[m][0]) if native else None
+    numbers["fastest_configuration"] = fastest
+    base = native[fastest][0] if fastest else None
     print()
     print(f"CoupledIsolator, paper's three-direction sweep: {STOP:g} s, 0-30 Hz, X 0.35 mm, Y 0.225 mm, "
           f"theta 0.01 rad, {STEP * 1e3:g} ms communication steps, outputs at every step."
           + (" QUICK SMOKE RUN, not the measurement." if args.quick else ""))
-    print(f"FMUs: {FMU2.parent.parent}. All contenders at rtol {RTOL:g}, atol {ATOL:g}. Accuracy = max |platform "
-          f"pose - reference| / excitation amplitude (target <= {TARGET:g}); reference: the FMU (landing) at rtol "
-          f"{REF_RTOL:g}, atol {REF_ATOL:g}. Median of {runs} runs.")
+    print(f"FMUs: {FMU2.parent.parent}. Accuracy = max |platform pose - reference| / excitation amplitude (target "
+          f"<= {TARGET:g}); reference: the FMU (landing) at rtol {REF_RTOL:g}, atol {REF_ATOL:g}. Every contender "
+          f"runs at the loosest rtol of {', '.join(f'{r:g}' for r in GRID)} (atol = rtol / 100) at which it meets "
+          f"the target (column rtol; the FMU's default is {RTOL:g}). Median of {runs} runs.")
     print(f"Machine load: load averages (1, 5, 15 min) {' '.join(f'{x:.2f}' for x in load_before)} before, "
           f"{' '.join(f'{x:.2f}' for x in numbers['load_after'])} after; over the run the CPUs were "
           f"{100 * numbers['busy_fraction']:.0f}% busy (all processes) and {100 * numbers['steal_fraction']:.0f}% "
           f"stolen by the hypervisor.")
-    print("landing: the FMU's default; interpolating: solver.interpolateCommunicationPoints = true. "
-          "Ratio: CPU time (wall time where no CPU time is measured) / CPU time of the native FMU 2.0, C loop, "
-          "interpolating, 6 state outputs.")
-    headers = ["contender", "time (60 s sweep)", "CPU time", "x real time (CPU)", "ratio to native", "accuracy",
-               "note"]
+    print("landing: the FMU's default; interpolating: solver.interpolateCommunicationPoints = true; DOP853: "
+          "solver.method = DormandPrince853 (otherwise DormandPrince45). Ratio: CPU time (wall time where no CPU "
+          f"time is measured) / CPU time of the native FMU 2.0, C loop, {fastest}, 6 state outputs.")
+    headers = ["contender", "rtol", "time (60 s sweep)", "CPU time", "x real time (CPU)", "ratio to native",
+               "accuracy", "note"]
     table = []
-    for name, t, cpu, acc, note in rows:
+    for name, rtol, t, cpu, acc, note in rows:
         c = cpu if cpu is not None else t
         table.append([
-            name, fmt_time(t), "" if cpu is None else fmt_time(cpu), "n/a" if c is None else f"{STOP / c:,.0f}",
+            name, "" if rtol is None else f"{rtol:g}", fmt_time(t), "" if cpu is None else fmt_time(cpu),
+            "n/a" if c is None else f"{STOP / c:,.0f}",
             "n/a" if (c is None or base is None) else f"{c / base:,.2g}" if c / base < 10 else f"{c / base:,.0f}",
             fmt_acc(acc), note])
-    table.append([f"reference: FMU, landing, rtol {REF_RTOL:g}", "", "", "", "", "0 (by definition)",
+    table.append([f"reference: FMU, landing, rtol {REF_RTOL:g}", "", "", "", "", "", "0 (by definition)",
                   f"vs NumPy at rtol {REF_RTOL:g}: {numbers['reference_vs_numpy_reference']:.2g}; "
                   f"vs the FMU interpolating at rtol {REF_RTOL:g}: "
                   f"{numbers['interpolating_reference_vs_reference']:.2g}"])
     print_table(headers, table, args.markdown)
 
     print()
-    print("Targets (CPU times of the same run):")
+    print("Targets (CPU times of the same run; every configuration at its matched tolerance):")
     checks = []
-    worst = max(a for _, _, _, a, _ in rows if isinstance(a, float))
+    worst = max(a for *_, a, _ in rows if isinstance(a, float))
     checks.append(("every contender's accuracy <= 1e-6 of the amplitude", f"worst {worst:.2g}", worst <= TARGET))
     numpy_cpu, pyfmu_cpu = cost("numpy"), cost("pythonfmu")
     for m in MODES:
-        key = f"native_c_loop_{m}"
+        key = f"native_c_loop_{slug(m)}"
         if key not in numbers:
             continue
-        t = cost(f"native_c_loop_states_{m}")
+        t = cost(f"native_c_loop_states_{slug(m)}")
         t20 = cost(key)
-        rs = native.get(m, (None, ""))[0] if native.get(m, (None, ""))[1].startswith("fmi-rs") else None
-        checks.append((f"{m}: native x real time >= 1000 (under 60 ms)",
+        label = f"{m} (rtol {matched[m]:g})"
+        default = numbers.get(f"native_c_loop_states_{slug(m)}_default_rtol")
+        checks.append((f"{label}: native x real time >= 1000 (under 60 ms)",
                        f"{STOP / t:,.0f} (C loop, doStep + 6 state outputs: {t * 1e3:.1f} ms CPU; with all 20 "
                        f"outputs {t20 * 1e3:.1f} ms, {STOP / t20:,.0f}x"
-                       + (f"; fmi-rs importer, doStep + 6 outputs: {rs * 1e3:.1f} ms wall" if rs else "") + ")",
+                       + (f"; at rtol {RTOL:g}: {default['cpu'] * 1e3:.1f} ms, {STOP / default['cpu']:,.0f}x"
+                          if default else "") + ")",
                        STOP / t >= 1000))
-        checks.append((f"{m}: NumPy/SciPy time / native time >= 100",
+        checks.append((f"{label}: NumPy/SciPy time / native time >= 100",
                        f"{numpy_cpu / t:,.0f} (both giving the 6 states every 1 ms; {numpy_cpu / t20:,.0f} against "
                        f"the FMU with all 20 outputs)", numpy_cpu / t >= 100))
-        fmpy2 = numbers[f"fmpy_fmi2_{m}"]
+        fmpy2 = numbers[f"fmpy_fmi2_{slug(m)}"]
+        fmpy2_all = numbers[f"fmpy_fmi2_{slug(m)}_all_outputs"]
         # What a zero-cost FMU would still pay in this loop: fmpy's Python and the
         # ctypes calls themselves (timed per call, less the FMU's own part).
         overhead = fmpy2["wall"] - inside[m]["gross"]
         floor = fmpy2["wall"] - inside[m]["net"]
-        checks.append((f"{m}: pythonfmu FMU / this FMU, same fmpy loop, >= 30",
+        checks.append((f"{label}: pythonfmu FMU / this FMU, same fmpy loop (6 states recorded), >= 30",
                        f"{pyfmu_cpu / fmpy2['cpu']:,.1f} (this FMU through fmpy {fmpy2['cpu'] * 1e3:.0f} ms CPU, "
                        f"{fmpy2['wall'] * 1e3:.0f} ms wall, of which fmpy's Python {overhead * 1e3:.0f} ms and the "
                        f"ctypes calls {(floor - overhead) * 1e3:.0f} ms: a zero-cost FMU would give "
-                       f"{numbers['pythonfmu']['wall'] / floor:,.1f} on wall times)",
+                       f"{numbers['pythonfmu']['wall'] / floor:,.1f} on wall times; all outputs recorded: "
+                       f"{cost('pythonfmu_all_outputs') / fmpy2_all['cpu']:,.1f})",
                        pyfmu_cpu / fmpy2["cpu"] >= 30))
         frac = inside[m]["net"] / fmpy2["wall"]
-        frac_cpu = numbers[key]["cpu"] / fmpy2["cpu"]
-        checks.append((f"{m}: time inside the FMU / fmpy loop < 10%",
-                       f"{100 * frac_cpu:.1f}% (C loop CPU / fmpy CPU); timed per call in fmpy's loop: "
-                       f"{100 * frac:.1f}% (doStep + getReal {inside[m]['net'] * 1e3:.0f} ms net of ctypes, "
-                       f"{100 * inside[m]['gross'] / fmpy2['wall']:.1f}% with it)", frac_cpu < 0.10))
+        frac_cpu = cost(f"native_c_loop_states_{slug(m)}") / fmpy2["cpu"]
+        frac_all = cost(key) / fmpy2_all["cpu"]
+        checks.append((f"{label}: time inside the FMU / fmpy loop < 10%",
+                       f"{100 * frac_cpu:.1f}% (C loop CPU / fmpy CPU, 6 states; all outputs {100 * frac_all:.1f}%); "
+                       f"timed per call in fmpy's loop: {100 * frac:.1f}% (doStep + getReal "
+                       f"{inside[m]['net'] * 1e3:.0f} ms net of ctypes, {100 * inside[m]['gross'] / fmpy2['wall']:.1f}% "
+                       f"with it)", frac_cpu < 0.10 and frac_all < 0.10))
         if per_step[m]:
             costs = {h: v["cpu"] for h, v in per_step[m].items()}
             spread = max(costs.values()) / min(costs.values())
-            checks.append((f"{m}: cost per simulated second flat within 20% for 0.1-10 ms steps",
+            checks.append((f"{label}: cost per simulated second flat within 20% for 0.1-10 ms steps",
                            ", ".join(f"{h * 1e3:g} ms: {c * 1e3:.2f}" for h, c in costs.items())
                            + f" ms/s CPU (max/min {spread:.2f})", spread <= 1.2))
     checks.append((f"{memory['count']} instances in one process work",
@@ -677,13 +747,15 @@ def main():
     for m in MODES:
         other.append([f"FMU accuracy vs rtol (atol = rtol/100), {m}",
                       ", ".join(f"{k}: {v:.2g}" for k, v in numbers["fmu_accuracy_by_rtol"][m].items())])
+    other.append(["NumPy model accuracy vs rtol (atol = rtol/100), down to the first that meets the target",
+                  ", ".join(f"{k}: {v:.2g}" for k, v in numbers["numpy_accuracy_by_rtol"].items())])
     for m in MODES:
         if per_step[m]:
             other.append([f"cost per simulated second, C loop, doStep only, {m} (wall)",
                           ", ".join(f"{h * 1e3:g} ms: {v['wall'] * 1e3:.2f} ms/s" for h, v in per_step[m].items())])
     for m in MODES:
-        if f"native_c_loop_dostep_only_{m}" in numbers:
-            d = numbers[f"native_c_loop_dostep_only_{m}"]
+        if f"native_c_loop_dostep_only_{slug(m)}" in numbers:
+            d = numbers[f"native_c_loop_dostep_only_{slug(m)}"]
             other.append([f"native C loop, doStep only (no getReal), {m}",
                           f"{fmt_time(d['wall'])} wall, {fmt_time(d['cpu'])} CPU"])
     other += [

@@ -7,41 +7,47 @@ targets (each ratio taken within its own run, CPU times).
 
 import json
 import pathlib
+import re
 import statistics
 import sys
 
-MODES = ("landing", "interpolating")
+def slug(configuration):
+    return re.sub(r"[^a-z0-9]+", "_", configuration.lower()).strip("_")
 
 
 def figures(n):
     out = {}
-    for m in MODES:
-        c = n[f"native_c_loop_states_{m}"]["cpu"]
-        c20 = n[f"native_c_loop_{m}"]["cpu"]
-        out[f"{m}: native C loop, doStep + 6 state outputs (ms CPU)"] = c * 1e3
-        out[f"{m}: native C loop, doStep + 20 outputs (ms CPU)"] = c20 * 1e3
-        out[f"{m}: native C loop, doStep only (ms CPU)"] = n[f"native_c_loop_dostep_only_{m}"]["cpu"] * 1e3
-        rs = n.get("cargo_bench", {}).get(f"fmi2 {m} doStep + 6 outputs")
-        if rs is not None:
-            out[f"{m}: native fmi-rs FMI 2.0, doStep + 6 outputs (ms wall)"] = rs * 1e3
-        rs3 = n.get("cargo_bench", {}).get(f"fmi3 {m} doStep + 6 outputs")
-        if rs3 is not None:
-            out[f"{m}: native fmi-rs FMI 3.0, doStep + 6 outputs (ms wall)"] = rs3 * 1e3
-        out[f"{m}: native x real time (C loop, 6 state outputs, CPU)"] = 60.0 / c
-        out[f"{m}: NumPy / native, 6 state outputs (CPU)"] = n["numpy"]["cpu"] / c
-        out[f"{m}: NumPy / native, 20 outputs (CPU)"] = n["numpy"]["cpu"] / c20
-        out[f"{m}: FMU 2.0 through fmpy (ms CPU)"] = n[f"fmpy_fmi2_{m}"]["cpu"] * 1e3
-        out[f"{m}: FMU 3.0 through fmpy (ms CPU)"] = n[f"fmpy_fmi3_{m}"]["cpu"] * 1e3
-        out[f"{m}: pythonfmu / FMU 2.0, same fmpy loop (CPU)"] = n["pythonfmu"]["cpu"] / n[f"fmpy_fmi2_{m}"]["cpu"]
-        out[f"{m}: inside the FMU / fmpy loop, C loop CPU / fmpy CPU (%)"] = 100 * c20 / n[f"fmpy_fmi2_{m}"]["cpu"]
-        out[f"{m}: inside the FMU / fmpy loop, timed per call (%)"] = \
-            100 * n["inside_fmu"][m]["net"] / n[f"fmpy_fmi2_{m}"]["wall"]
+    for m in n.get("configurations", ("landing", "interpolating")):
+        s = slug(m)
+        label = f"{m} (rtol {n['fmu_matched_rtol'][m]:g})" if "fmu_matched_rtol" in n else m
+        c = n[f"native_c_loop_states_{s}"]["cpu"]
+        c20 = n[f"native_c_loop_{s}"]["cpu"]
+        fmpy2 = n[f"fmpy_fmi2_{s}"]
+        out[f"{label}: native C loop, doStep + 6 state outputs (ms CPU)"] = c * 1e3
+        out[f"{label}: native C loop, doStep + 20 outputs (ms CPU)"] = c20 * 1e3
+        out[f"{label}: native C loop, doStep only (ms CPU)"] = n[f"native_c_loop_dostep_only_{s}"]["cpu"] * 1e3
+        default = n.get(f"native_c_loop_states_{s}_default_rtol")
+        if default is not None:
+            out[f"{label}: native C loop, 6 state outputs, at rtol 1e-8 (ms CPU)"] = default["cpu"] * 1e3
+        for fmi in ("fmi2", "fmi3"):
+            rs = n.get("cargo_bench", {}).get(f"{fmi} {m} doStep + 6 outputs")
+            if rs is not None:
+                out[f"{label}: native fmi-rs FMI {fmi[-1]}.0, doStep + 6 outputs, rtol 1e-8 (ms wall)"] = rs * 1e3
+        out[f"{label}: native x real time (C loop, 6 state outputs, CPU)"] = 60.0 / c
+        out[f"{label}: NumPy / native, 6 state outputs (CPU)"] = n["numpy"]["cpu"] / c
+        out[f"{label}: NumPy / native, 20 outputs (CPU)"] = n["numpy"]["cpu"] / c20
+        out[f"{label}: FMU 2.0 through fmpy (ms CPU)"] = fmpy2["cpu"] * 1e3
+        out[f"{label}: FMU 3.0 through fmpy (ms CPU)"] = n[f"fmpy_fmi3_{s}"]["cpu"] * 1e3
+        out[f"{label}: pythonfmu / FMU 2.0, same fmpy loop (CPU)"] = n["pythonfmu"]["cpu"] / fmpy2["cpu"]
+        out[f"{label}: inside the FMU / fmpy loop, C loop CPU / fmpy CPU (%)"] = 100 * c / fmpy2["cpu"]
+        out[f"{label}: inside the FMU / fmpy loop, timed per call (%)"] = \
+            100 * n["inside_fmu"][m]["net"] / fmpy2["wall"]
         per = n["per_simulated_second"][m]
         for h in ("0.0001", "0.001", "0.01"):
-            out[f"{m}: cost per simulated s at {float(h) * 1e3:g} ms (ms/s CPU)"] = per[h]["cpu"] * 1e3
+            out[f"{label}: cost per simulated s at {float(h) * 1e3:g} ms (ms/s CPU)"] = per[h]["cpu"] * 1e3
         costs = [per[h]["cpu"] for h in ("0.0001", "0.001", "0.01")]
-        out[f"{m}: cost max/min, 0.1-10 ms"] = max(costs) / min(costs)
-        out[f"{m}: cost 1 ms / 10 ms"] = per["0.001"]["cpu"] / per["0.01"]["cpu"]
+        out[f"{label}: cost max/min, 0.1-10 ms"] = max(costs) / min(costs)
+        out[f"{label}: cost 1 ms / 10 ms"] = per["0.001"]["cpu"] / per["0.01"]["cpu"]
     out["NumPy/SciPy (s CPU)"] = n["numpy"]["cpu"]
     out["pythonfmu FMU through fmpy (s CPU)"] = n["pythonfmu"]["cpu"]
     out["load average (1 min) before"] = n["load_before"][0]

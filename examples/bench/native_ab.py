@@ -1,6 +1,7 @@
 """Two or more builds of the FMI 2.0 FMU side by side in the C loop of
 compare.py (examples/bench/native_loop.c): the 60 s sweep of issue 5 at 1 ms
-(and 0.1 / 10 ms with --steps), interpolating and landing, doStep only and
+(and 0.1 / 10 ms with --steps), interpolating, landing and interpolating
+with DOP853 (rtol 1e-8 throughout: builds without DOP853 fail its cases), doStep only and
 with all 20 outputs read; the builds run alternately, one run each in turn, so
 that the host's load falls on all of them alike. Prints the median CPU time
 of each case per build and its ratio to the first build.
@@ -44,7 +45,7 @@ def main():
             builds.append((fmu, unzip, read_model_description(str(unzip))))
         cases = [
             (f"{mode}, 1 ms, {'all 20 outputs' if outputs else 'doStep only'}", mode, 1e-3, outputs)
-            for mode in ("interpolating", "landing")
+            for mode in ("interpolating", "landing", "interpolating, DOP853")
             for outputs in (False, True)
         ]
         if args.steps:

@@ -6,9 +6,11 @@
  * shared machine the CPU time does not count the time the loop waited for a core).
  * compare.py compiles and drives it; it uses only the FMI 2.0 C API.
  *
- *   native_loop LIB GUID STOP STEP RUNS RTOL ATOL OUTFILE|- BOOL_VR|-1 VR_PARAMS(11) VR_OUT...
+ *   native_loop LIB GUID STOP STEP RUNS RTOL ATOL OUTFILE|- BOOL_VR|-1 INT_VR|-1 INT_VALUE VR_PARAMS(11) VR_OUT...
  *
  * BOOL_VR: a Boolean parameter set to true before initialization (-1: none).
+ * INT_VR, INT_VALUE: an Integer (enumeration) parameter set before initialization
+ *            (-1: none), e.g. solver.method.
  *
  * VR_PARAMS: amplitudeX amplitudeY amplitudeTheta fStart fEnd duration rtol atol
  *            platform.x platform.y platform.theta (the last three are also written,
@@ -50,6 +52,7 @@ typedef fmi2Status (*fmi2ExitInitializationMode_t)(fmi2Component);
 typedef fmi2Status (*fmi2SetReal_t)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Real *);
 typedef fmi2Status (*fmi2GetReal_t)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
 typedef fmi2Status (*fmi2SetBoolean_t)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Boolean *);
+typedef fmi2Status (*fmi2SetInteger_t)(fmi2Component, const fmi2ValueReference *, size_t, const int *);
 typedef fmi2Status (*fmi2DoStep_t)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
 typedef void (*fmi2FreeInstance_t)(fmi2Component);
 
@@ -66,26 +69,27 @@ static double cpu_now(void) {
 }
 
 int main(int argc, char **argv) {
-    if (argc < 21) {
-        fprintf(stderr, "usage: native_loop LIB GUID STOP STEP RUNS RTOL ATOL OUTFILE|- BOOL_VR|-1 VR_PARAMS(11) VR_OUT...\n");
+    if (argc < 23) {
+        fprintf(stderr, "usage: native_loop LIB GUID STOP STEP RUNS RTOL ATOL OUTFILE|- BOOL_VR|-1 INT_VR|-1 INT_VALUE VR_PARAMS(11) VR_OUT...\n");
         return 1;
     }
     void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     LOAD(fmi2Instantiate) LOAD(fmi2SetupExperiment) LOAD(fmi2EnterInitializationMode)
     LOAD(fmi2ExitInitializationMode) LOAD(fmi2SetReal) LOAD(fmi2GetReal) LOAD(fmi2DoStep)
-    LOAD(fmi2FreeInstance) LOAD(fmi2SetBoolean)
+    LOAD(fmi2FreeInstance) LOAD(fmi2SetBoolean) LOAD(fmi2SetInteger)
     const char *guid = argv[2];
     double stop = atof(argv[3]), step = atof(argv[4]);
     int runs = atoi(argv[5]);
     double rtol = atof(argv[6]), atol = atof(argv[7]);
     const char *outfile = argv[8];
     int bool_vr = atoi(argv[9]);
+    int int_vr = atoi(argv[10]), int_value = atoi(argv[11]);
     fmi2ValueReference par[11];
-    for (int i = 0; i < 11; i++) par[i] = (fmi2ValueReference)atoi(argv[10 + i]);
-    size_t nout = (size_t)(argc - 21);
+    for (int i = 0; i < 11; i++) par[i] = (fmi2ValueReference)atoi(argv[12 + i]);
+    size_t nout = (size_t)(argc - 23);
     fmi2ValueReference *out = malloc((nout + 1) * sizeof *out);
-    for (size_t i = 0; i < nout; i++) out[i] = (fmi2ValueReference)atoi(argv[21 + i]);
+    for (size_t i = 0; i < nout; i++) out[i] = (fmi2ValueReference)atoi(argv[23 + i]);
     double *values = malloc((nout + 1) * sizeof *values);
     long steps = (long)(stop / step + 0.5);
     double *pose = strcmp(outfile, "-") ? malloc(3 * sizeof(double) * (size_t)(steps + 1)) : NULL;
@@ -96,8 +100,10 @@ int main(int argc, char **argv) {
         if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
         fmi2ValueReference bvr = (fmi2ValueReference)bool_vr;
         fmi2Boolean on = 1;
+        fmi2ValueReference ivr = (fmi2ValueReference)int_vr;
         if (fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) || fmi2SetReal(c, par, 8, sweep) ||
             (bool_vr >= 0 && fmi2SetBoolean(c, &bvr, 1, &on)) ||
+            (int_vr >= 0 && fmi2SetInteger(c, &ivr, 1, &int_value)) ||
             fmi2EnterInitializationMode(c) || fmi2ExitInitializationMode(c)) {
             fprintf(stderr, "initialization failed\n");
             return 3;

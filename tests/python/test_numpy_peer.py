@@ -5,8 +5,11 @@ code): it reproduces the figures of MODEL.md §7, and on a short three-axis swee
 tolerances, to AGREE = 1e-8 of the excitation amplitude in pose (observed at most
 4e-10) and to AGREE of the peak base velocity in velocity. At the benchmark's
 setting (rtol 1e-8, atol 1e-10) the FMU meets the benchmark's accuracy target,
-1e-6 of the amplitude, against that tight NumPy run in both of its modes
-(landing on every communication point, interpolating across them). Also: the
+1e-6 of the amplitude, against that tight NumPy run in its three
+configurations (landing on every communication point, interpolating across
+them with DormandPrince45 or DormandPrince853), DormandPrince853 also at rtol
+1e-6; it agrees with the NumPy run at tight tolerances with DormandPrince853
+interpolating too. Also: the
 same model packaged with pythonfmu loads and steps through fmpy and agrees with
 the FMU. No timings here: speed is measured by examples/bench/compare.py."""
 
@@ -26,13 +29,13 @@ import isolator_numpy as iso  # noqa: E402
 AMPLITUDES = {"platform.x": 0.35e-3, "platform.y": 0.225e-3, "platform.theta": 0.01}
 SHORT = replace(iso.PAPER_SWEEP, duration=3.0)  # 0-30 Hz over 3 s, all three axes
 TIGHT = {"solver.relativeTolerance": 1e-11, "solver.absoluteTolerance": 1e-13}
-BENCH = {"solver.relativeTolerance": 1e-8, "solver.absoluteTolerance": 1e-10}  # compare.py's setting
 AGREE = 1e-8  # two independent implementations at tight tolerances, relative to the amplitude
 TARGET = 1e-6  # issue 5's accuracy target, relative to the amplitude
 # Peak base velocity per axis at the end of the sweep (30 Hz): the scale of the velocity errors.
 VELOCITIES = {"platform.vx": 0.35e-3, "platform.vy": 0.225e-3, "platform.omega": 0.01}
 VELOCITIES = {k: a * 2 * np.pi * SHORT.f_end for k, a in VELOCITIES.items()}
 INTERPOLATE = "solver.interpolateCommunicationPoints"
+DOP853_INTERPOLATING = {"solver.method": 3, INTERPOLATE: True}  # solver.method = DormandPrince853
 
 
 def sweep_start_values(sweep):
@@ -124,14 +127,15 @@ def test_rest_state_on_a_turned_moving_base_has_zero_relative_velocity(model):
     assert model.rhs(z, u, (0.0, 0.0, 0.0))[3:] == pytest.approx(np.zeros(3), abs=1e-9)
 
 
-@pytest.mark.parametrize("fmi", ["2.0", "3.0"])
-def test_fmu_agrees_with_the_numpy_model_on_a_three_axis_sweep(fmi, numpy_short_sweep):
+@pytest.mark.parametrize("fmi, solver", [("2.0", {}), ("3.0", {}), ("2.0", DOP853_INTERPOLATING)],
+                         ids=["2.0", "3.0", "2.0-DOP853-interpolating"])
+def test_fmu_agrees_with_the_numpy_model_on_a_three_axis_sweep(fmi, solver, numpy_short_sweep):
     reference = numpy_short_sweep
     result = simulate_fmu(
         fmu_path(fmi),
         stop_time=SHORT.duration,
         output_interval=1e-3,
-        start_values={**sweep_start_values(SHORT), **TIGHT},
+        start_values={**sweep_start_values(SHORT), **TIGHT, **solver},
         output=list(AMPLITUDES) + list(VELOCITIES),
     )
     assert np.allclose(result["time"], reference["time"], rtol=0, atol=1e-12)
@@ -142,15 +146,21 @@ def test_fmu_agrees_with_the_numpy_model_on_a_three_axis_sweep(fmi, numpy_short_
         assert np.ptp(reference[name]) > 0.1 * scale, name
 
 
-@pytest.mark.parametrize("interpolate", [False, True], ids=["landing", "interpolating"])
-def test_fmu_at_the_benchmark_tolerances_meets_the_accuracy_target(interpolate, numpy_short_sweep):
+@pytest.mark.parametrize("solver, rtol", [({INTERPOLATE: False}, 1e-8), ({INTERPOLATE: True}, 1e-8),
+                                          (DOP853_INTERPOLATING, 1e-8), (DOP853_INTERPOLATING, 1e-6)],
+                         ids=["landing", "interpolating", "DOP853-interpolating", "DOP853-interpolating-rtol-1e-6"])
+def test_fmu_at_the_benchmark_tolerances_meets_the_accuracy_target(solver, rtol, numpy_short_sweep):
     """The accuracy column of the benchmark, on the short sweep: the FMU at
-    rtol 1e-8, atol 1e-10 against the independent model at rtol 1e-11."""
+    the FMU's default rtol 1e-8 (atol 1e-10) in its three configurations, and
+    DormandPrince853 interpolating also at 1e-6 (the loosest tolerance the
+    benchmark finds for it on the 60 s sweep), against the independent model
+    at rtol 1e-11."""
     result = simulate_fmu(
         fmu_path("2.0"),
         stop_time=SHORT.duration,
         output_interval=1e-3,
-        start_values={**sweep_start_values(SHORT), **BENCH, INTERPOLATE: interpolate},
+        start_values={**sweep_start_values(SHORT), **solver,
+                      "solver.relativeTolerance": rtol, "solver.absoluteTolerance": rtol / 100},
         output=list(AMPLITUDES),
     )
     for name, amplitude in AMPLITUDES.items():

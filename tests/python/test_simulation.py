@@ -175,6 +175,14 @@ def test_saved_state_restored_continues_bit_for_bit(version):
     instance.free()
 
 
+def transfer_serialized_state(version, source, target):
+    """Serializes `source`'s FMU state and sets it in `target`."""
+    if version == "3.0":
+        target.fmu.setFMUState(target.fmu.deserializeFMUState(source.fmu.serializeFMUState(source.fmu.getFMUState())))
+    else:
+        target.fmu.setFMUstate(target.fmu.deSerializeFMUstate(source.fmu.serializeFMUstate(source.fmu.getFMUstate())))
+
+
 def test_serialized_state_continues_bit_for_bit_in_a_fresh_instance(version):
     a = Instance(version, "a")
     a.initialize(three_axis())
@@ -183,16 +191,9 @@ def test_serialized_state_continues_bit_for_bit_in_a_fresh_instance(version):
         a.set({"base.x": 2e-5 * np.cos(k / 7)})
         a.step(time, h)
         time += h
-    if version == "3.0":
-        blob = a.fmu.serializeFMUState(a.fmu.getFMUState())
-    else:
-        blob = a.fmu.serializeFMUstate(a.fmu.getFMUstate())
     b = Instance(version, "b")
     b.initialize({})  # different parameters: the state carries everything
-    if version == "3.0":
-        b.fmu.setFMUState(b.fmu.deserializeFMUState(blob))
-    else:
-        b.fmu.setFMUstate(b.fmu.deSerializeFMUstate(blob))
+    transfer_serialized_state(version, a, b)
     rows_a, rows_b = [], []
     for k in range(500, 900):
         for inst, rows in ((a, rows_a), (b, rows_b)):
@@ -201,6 +202,32 @@ def test_serialized_state_continues_bit_for_bit_in_a_fresh_instance(version):
             rows.append(inst.get(*NAMES))
         time += h
     assert np.array_equal(np.array(rows_a), np.array(rows_b))
+    a.free()
+    b.free()
+
+
+def test_serialized_state_of_dop853_interpolating_continues_bit_for_bit(version):
+    """DormandPrince853 across communication points: the serialized state
+    carries the step in progress (its order-7 extension), so a fresh instance
+    goes on from it with the same bits and without a new step."""
+    start = three_axis() | {"solver.method": 3, "solver.interpolateCommunicationPoints": True}
+    a = Instance(version, "a")
+    a.initialize(start)
+    h, time = 1e-3, 0.0
+    for _ in range(777):
+        a.step(time, h)
+        time += h
+    b = Instance(version, "b")
+    b.initialize({})
+    transfer_serialized_state(version, a, b)
+    rows_a, rows_b = [], []
+    for _ in range(600):
+        for inst, rows in ((a, rows_a), (b, rows_b)):
+            inst.step(time, h)
+            rows.append(inst.get(*NAMES))
+        time += h
+    assert np.array_equal(np.array(rows_a), np.array(rows_b))
+    assert np.ptp(np.array(rows_a)[:, 0]) > 0  # it moved
     a.free()
     b.free()
 
@@ -226,14 +253,17 @@ def test_two_instances_side_by_side_share_nothing(version):
     b.free()
 
 
-def test_interpolating_across_communication_points_agrees_with_landing(version):
+@pytest.mark.parametrize("method", [1, 3], ids=["DormandPrince45", "DormandPrince853"])
+def test_interpolating_across_communication_points_agrees_with_landing(version, method):
     """solver.interpolateCommunicationPoints reads the state at each point off the
     adaptive method's continuous extension instead of landing there: the same
-    answer within the tolerance, through the same FMI calls."""
+    answer within the tolerance, through the same FMI calls, with either
+    adaptive method (against DormandPrince45 landing, the default)."""
     common = dict(stop_time=3.0, output_interval=1e-3, output=["platform.x", "platform.y", "platform.theta"])
     start = three_axis() | {"excitation.duration": 3.0}
     landing = simulate_fmu(fmu_path(version), start_values=start, **common)
-    interpolated = simulate_fmu(fmu_path(version), start_values=start | {"solver.interpolateCommunicationPoints": True}, **common)
+    interpolated = simulate_fmu(fmu_path(version), start_values=start | {"solver.interpolateCommunicationPoints": True,
+                                                                         "solver.method": method}, **common)
     assert np.array_equal(landing["time"], interpolated["time"])
     for name, scale in (("platform.x", 1.0), ("platform.y", 1.0), ("platform.theta", 17e-3)):
         difference = np.max(np.abs(landing[name] - interpolated[name])) * scale
