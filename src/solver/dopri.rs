@@ -1395,9 +1395,14 @@ mod tests {
 
     #[test]
     fn lands_exactly_on_irregular_end_times() {
+        lands_exactly_on_irregular_end_times_with::<Dopri5>();
+        lands_exactly_on_irregular_end_times_with::<super::super::Dop853>();
+    }
+
+    fn lands_exactly_on_irregular_end_times_with<M: Method<4> + Debug + PartialEq>() {
         let system = Recording::new(Kepler);
         let initial = kepler_initial(0.5);
-        let mut solver = DormandPrince45::new(1e-9, [1e-9; 4], f64::INFINITY);
+        let mut solver = EmbeddedRungeKutta::<M, 4>::new(1e-9, [1e-9; 4], f64::INFINITY);
         let mut steps = IrregularSteps::new(7, 1e-4, 0.3);
         let mut y = initial;
         let mut t = 0.0;
@@ -1528,10 +1533,15 @@ mod tests {
 
     #[test]
     fn a_call_stops_at_its_step_limit_with_the_last_accepted_state() {
+        a_call_stops_at_its_step_limit_with_the_last_accepted_state_with::<Dopri5>();
+        a_call_stops_at_its_step_limit_with_the_last_accepted_state_with::<super::super::Dop853>();
+    }
+
+    fn a_call_stops_at_its_step_limit_with_the_last_accepted_state_with<M: Method<2> + Debug>() {
         let limit = 50;
         for interpolating in [false, true] {
-            let mut limited =
-                DormandPrince45::new(1e-8, [1e-8; 2], 1e-2).with_max_steps_per_call(limit);
+            let mut limited = EmbeddedRungeKutta::<M, 2>::new(1e-8, [1e-8; 2], 1e-2)
+                .with_max_steps_per_call(limit);
             let mut y = [0.0, 1.0];
             let result = if interpolating {
                 limited.advance_interpolating(&Oscillator, 0.0, &mut y, 1e300)
@@ -1545,7 +1555,7 @@ mod tests {
             let statistics = limited.statistics();
             assert_eq!(statistics.accepted_steps + statistics.rejected_steps, limit);
             // The state is the one at `time`: an unlimited run to `time` agrees.
-            let mut free = DormandPrince45::new(1e-8, [1e-8; 2], 1e-2);
+            let mut free = EmbeddedRungeKutta::<M, 2>::new(1e-8, [1e-8; 2], 1e-2);
             let mut reference = [0.0, 1.0];
             free.advance(&Oscillator, 0.0, &mut reference, time)
                 .unwrap();
@@ -1577,7 +1587,12 @@ mod tests {
 
     #[test]
     fn nan_is_rejected_not_accepted() {
-        let mut solver = DormandPrince45::new(1e-8, [1e-8; 1], f64::INFINITY);
+        nan_is_rejected_not_accepted_with::<Dopri5>();
+        nan_is_rejected_not_accepted_with::<super::super::Dop853>();
+    }
+
+    fn nan_is_rejected_not_accepted_with<M: Method<1> + Debug>() {
+        let mut solver = EmbeddedRungeKutta::<M, 1>::new(1e-8, [1e-8; 1], f64::INFINITY);
         let mut y = [0.0];
         let result = solver.advance(&NanBeyondHalf, 0.0, &mut y, 1.0);
         let Err(SolverError::NonFinite { time }) = result else {
@@ -1601,7 +1616,12 @@ mod tests {
 
     #[test]
     fn singularity_gives_an_error_near_it() {
-        let mut solver = DormandPrince45::new(1e-8, [1e-8; 1], f64::INFINITY);
+        singularity_gives_an_error_near_it_with::<Dopri5>();
+        singularity_gives_an_error_near_it_with::<super::super::Dop853>();
+    }
+
+    fn singularity_gives_an_error_near_it_with<M: Method<1> + Debug>() {
+        let mut solver = EmbeddedRungeKutta::<M, 1>::new(1e-8, [1e-8; 1], f64::INFINITY);
         let mut y = [1.0];
         let result = solver.advance(&BlowUp, 0.0, &mut y, 2.0);
         println!("{result:?}, y {y:?}, {:?}", solver.statistics());
@@ -1619,18 +1639,23 @@ mod tests {
 
     #[test]
     fn invalid_arguments_are_errors_and_leave_y() {
-        let mut solver = DormandPrince45::new(1e-6, [1e-6; 2], 1.0);
+        invalid_arguments_are_errors_and_leave_y_with::<Dopri5>();
+        invalid_arguments_are_errors_and_leave_y_with::<super::super::Dop853>();
+    }
+
+    fn invalid_arguments_are_errors_and_leave_y_with<M: Method<2> + Debug>() {
+        let mut solver = EmbeddedRungeKutta::<M, 2>::new(1e-6, [1e-6; 2], 1.0);
         let mut y = [0.0, 1.0];
         for (t_start, t_end) in [(1.0, 0.0), (f64::NAN, 1.0), (0.0, f64::INFINITY)] {
             let result = solver.advance(&Oscillator, t_start, &mut y, t_end);
             assert!(matches!(result, Err(SolverError::InvalidArguments(_))));
         }
         for mut broken in [
-            DormandPrince45::new(1e-6, [0.0; 2], 1.0),
-            DormandPrince45::new(-1.0, [1e-6; 2], 1.0),
-            DormandPrince45::new(1e-6, [1e-6; 2], 0.0),
-            DormandPrince45::new(1e-6, [1e-6; 2], 1.0).with_initial_step(f64::NAN),
-            DormandPrince45::new(1e-6, [1e-6; 2], 1.0).with_min_step(-1.0),
+            EmbeddedRungeKutta::<M, 2>::new(1e-6, [0.0; 2], 1.0),
+            EmbeddedRungeKutta::<M, 2>::new(-1.0, [1e-6; 2], 1.0),
+            EmbeddedRungeKutta::<M, 2>::new(1e-6, [1e-6; 2], 0.0),
+            EmbeddedRungeKutta::<M, 2>::new(1e-6, [1e-6; 2], 1.0).with_initial_step(f64::NAN),
+            EmbeddedRungeKutta::<M, 2>::new(1e-6, [1e-6; 2], 1.0).with_min_step(-1.0),
         ] {
             let result = broken.advance(&Oscillator, 0.0, &mut y, 1.0);
             assert!(matches!(result, Err(SolverError::InvalidArguments(_))));
@@ -1711,8 +1736,14 @@ mod tests {
 
     #[test]
     fn restored_copy_continues_bit_for_bit() {
+        restored_copy_continues_bit_for_bit_with::<Dopri5>();
+        restored_copy_continues_bit_for_bit_with::<super::super::Dop853>();
+    }
+
+    fn restored_copy_continues_bit_for_bit_with<M: Method<4> + Debug + PartialEq>() {
         let system = Kepler;
-        let mut original = DormandPrince45::new(1e-7, [1e-7; 4], 0.5).with_min_step(1e-12);
+        let mut original =
+            EmbeddedRungeKutta::<M, 4>::new(1e-7, [1e-7; 4], 0.5).with_min_step(1e-12);
         let mut y = kepler_initial(0.6);
         let mut steps = IrregularSteps::new(42, 1e-3, 0.4);
         let mut t = 0.0;
@@ -1722,7 +1753,7 @@ mod tests {
             t = t_end;
         }
         let bytes = postcard::to_stdvec(&original).unwrap();
-        let mut restored: DormandPrince45<4> = postcard::from_bytes(&bytes).unwrap();
+        let mut restored: EmbeddedRungeKutta<M, 4> = postcard::from_bytes(&bytes).unwrap();
         assert_eq!(restored, original);
         let mut y_restored = y;
         let t_saved = t;
