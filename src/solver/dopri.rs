@@ -759,25 +759,24 @@ impl<M: Method<N>, const N: usize> EmbeddedRungeKutta<M, N> {
             }
             steps += 1;
             let t_new = t + h;
-            let verdict = self
-                .attempt(
-                    system,
-                    t,
-                    t_new,
-                    h,
-                    &state,
-                    &k1,
-                    &mut stages,
-                    &mut y_new,
-                    &mut k_new,
-                )
-                .and_then(|norm| {
-                    // Only the step that reaches t_end needs its extension.
-                    if t_new < t_end {
-                        return Ok((norm, None));
-                    }
+            let verdict = self.attempt(
+                system,
+                t,
+                t_new,
+                h,
+                &state,
+                &k1,
+                &mut stages,
+                &mut y_new,
+                &mut k_new,
+            );
+            // Only the step that reaches t_end needs its extension; it goes
+            // straight into `self.dense` (still empty here), not through the
+            // verdict, which would copy it.
+            let verdict = match verdict {
+                Ok(norm) if t_new >= t_end => {
                     let evaluations = &mut self.statistics.rhs_evaluations;
-                    M::dense(
+                    let extension = M::dense(
                         system,
                         t,
                         h,
@@ -787,20 +786,26 @@ impl<M: Method<N>, const N: usize> EmbeddedRungeKutta<M, N> {
                         &k_new,
                         &mut stages,
                         evaluations,
-                    )
-                    .map(|step| (norm, Some(step)))
-                    .map_err(Rejection::Rhs)
-                });
+                    );
+                    match extension {
+                        Ok(step) => {
+                            self.dense = Some(step);
+                            Ok(norm)
+                        }
+                        Err(error) => Err(Rejection::Rhs(error)),
+                    }
+                }
+                other => other,
+            };
             match verdict {
-                Ok((norm, dense)) => {
+                Ok(norm) => {
                     let h_next = self.accept(norm, h, h, previous_rejected, t_new);
                     previous_rejected = false;
                     t = t_new;
                     state = y_new;
                     k1 = k_new;
-                    if let Some(mut step) = dense {
+                    if let Some(step) = &mut self.dense {
                         *y = step.at_returned(t_end);
-                        self.dense = Some(step);
                         return Ok(());
                     }
                     h = h_next;

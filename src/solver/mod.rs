@@ -1,13 +1,17 @@
 //! Integrators for the isolator's equations of motion.
 //!
-//! Both methods work on a fixed-size state `[f64; N]` and a right-hand side
+//! The methods work on a fixed-size state `[f64; N]` and a right-hand side
 //! that may refuse a state (a pose outside the mechanism's range). They are
 //! plain numerics: no FMI words, no knowledge of the model.
 //!
-//! - [`DormandPrince45`]: adaptive embedded Runge-Kutta 5(4) with FSAL and a
-//!   PI step-size controller. Its step-size proposal survives across calls to
-//!   [`Integrator::advance`], so communication points do not reset it, and it
-//!   lands exactly on the requested end time.
+//! - [`EmbeddedRungeKutta`]: the adaptive driver (PI step-size controller,
+//!   exact landing on end times, stepping across them with a continuous
+//!   extension, serialization) over a [`Method`]. Its step-size proposal
+//!   survives across calls to [`Integrator::advance`], so communication
+//!   points do not reset it.
+//!   - [`DormandPrince45`]: Dormand-Prince 5(4) with FSAL, order-4 extension.
+//!   - [`DormandPrince853`]: Hairer's DOP853, order 8 with an order-7
+//!     extension: far fewer steps at tight tolerances.
 //! - [`Rk4`]: the classical fixed-step fourth-order method the paper uses.
 
 mod dop853;
