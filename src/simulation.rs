@@ -309,7 +309,9 @@ impl OdeSystem<STATE_SIZE> for StepDynamics<'_> {
         self.response_at(t, y, dydt).map(|_| ())
     }
 
-    #[inline]
+    // Always inlined into the methods' trial steps: out of line, the kept
+    // evaluation (about 700 bytes) was copied twice per step.
+    #[inline(always)]
     fn step_end_derivatives(
         &self,
         t: f64,

@@ -202,7 +202,7 @@ impl<const N: usize> Method<N> for Dopri5 {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn trial<S: OdeSystem<N>>(
         system: &S,
         t: f64,
