@@ -385,13 +385,11 @@ impl<const N: usize> Method<N> for Dop853 {
 #[cfg(test)]
 mod tests {
     use super::super::test_problems::*;
-    use super::super::{DenseOutput, DormandPrince45, Integrator, SolverError};
+    use super::super::{DormandPrince45, Integrator, SolverError};
     use super::*;
 
-    /// `steps` equal DOP853 steps (no controller) from `y0` at 0 to
-    /// `t_end`: the end state, the largest error of the continuous
-    /// extension at interior points against `exact`, and the error norm of
-    /// the first step (unit absolute tolerance).
+    /// `steps` equal DOP853 steps: the end state, the extension's largest
+    /// error inside the steps and the first step's error norm.
     fn fixed_steps<const N: usize, S: OdeSystem<N>>(
         system: &S,
         y0: [f64; N],
@@ -399,71 +397,13 @@ mod tests {
         steps: u32,
         exact: impl Fn(f64) -> [f64; N],
     ) -> ([f64; N], f64, f64) {
-        let h = t_end / f64::from(steps);
-        let atol = [1.0; N];
-        let tolerances = Tolerances {
-            rtol: 0.0,
-            atol: &atol,
-        };
-        let mut stages = <Dop853 as Method<N>>::stages();
-        let mut evaluations = 0;
-        let (mut y, mut k1) = (y0, [0.0; N]);
-        system.derivatives(0.0, &y, &mut k1).ok().unwrap();
-        let (mut dense_error, mut first_norm) = (0.0_f64, 0.0);
-        for index in 0..steps {
-            let t = f64::from(index) * h;
-            let t_new = if index + 1 == steps { t_end } else { t + h };
-            let (mut y_new, mut k_new) = ([0.0; N], [0.0; N]);
-            let norm = Dop853::trial(
-                system,
-                t,
-                t_new,
-                h,
-                &y,
-                &k1,
-                tolerances,
-                &mut stages,
-                &mut y_new,
-                &mut evaluations,
-            )
-            .ok()
-            .unwrap();
-            if index == 0 {
-                first_norm = norm;
-            }
-            Dop853::end_derivative(
-                system,
-                t_new,
-                &y_new,
-                &mut stages,
-                &mut k_new,
-                &mut evaluations,
-            )
-            .ok()
-            .unwrap();
-            let dense = Dop853::dense(
-                system,
-                t,
-                h,
-                &y,
-                &y_new,
-                &k1,
-                &k_new,
-                &mut stages,
-                &mut evaluations,
-            )
-            .ok()
-            .unwrap();
-            assert_eq!(dense.at(dense.end()), y_new);
-            for theta in [0.15, 0.5, 0.85] {
-                let inside = t + theta * h;
-                dense_error = dense_error.max(max_error(&dense.at(inside), &exact(inside)));
-            }
-            y = y_new;
-            k1 = k_new;
-        }
-        assert_eq!(evaluations, 15 * u64::from(steps));
-        (y, dense_error, first_norm)
+        let run = super::super::test_problems::fixed_steps::<Dop853, N, S>(
+            system, y0, t_end, steps, exact,
+        );
+        // 11 stages after the first (the step before's end), the step end,
+        // 3 extension stages.
+        assert_eq!(run.evaluations, 15 * u64::from(steps));
+        (run.end, run.dense_error, run.first_norm)
     }
 
     /// Orders measured from `steps` and `2 steps`: of the solution at the

@@ -1257,41 +1257,17 @@ mod tests {
     use super::*;
 
     /// Integrates with `steps` equal DOPRI5 steps, bypassing the controller,
-    /// to measure the order of the fifth-order solution.
+    /// to measure the order of the fifth-order solution (and checks the
+    /// work: 6 evaluations a step, the extension free).
     fn fixed_step_solution<const N: usize, S: OdeSystem<N>>(
         system: &S,
         y0: [f64; N],
         t_end: f64,
         steps: u32,
     ) -> [f64; N] {
-        let h = t_end / f64::from(steps);
-        let mut y = y0;
-        let mut k1 = [0.0; N];
-        system.derivatives(0.0, &y, &mut k1).ok().unwrap();
-        let (mut y_new, mut k7, mut error, mut dense, mut evaluations) =
-            ([0.0; N], [0.0; N], [0.0; N], [0.0; N], 0);
-        for index in 0..steps {
-            let t = f64::from(index) * h;
-            let t_new = if index + 1 == steps { t_end } else { t + h };
-            trial_step(
-                system,
-                t,
-                t_new,
-                h,
-                &y,
-                &k1,
-                &mut y_new,
-                &mut k7,
-                &mut error,
-                &mut dense,
-                &mut evaluations,
-            )
-            .ok()
-            .unwrap();
-            y = y_new;
-            k1 = k7;
-        }
-        y
+        let run = fixed_steps::<Dopri5, N, S>(system, y0, t_end, steps, |_| y0);
+        assert_eq!(run.evaluations, 6 * u64::from(steps));
+        run.end
     }
 
     fn measured_order<const N: usize, S: OdeSystem<N>>(

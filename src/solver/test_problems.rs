@@ -1,6 +1,6 @@
 //! Test systems with known exact solutions, shared by the integrators' tests.
 
-use super::OdeSystem;
+use super::{DenseOutput, Method, OdeSystem, Tolerances};
 use std::cell::Cell;
 use std::f64::consts::PI;
 
@@ -147,5 +147,98 @@ impl IrregularSteps {
             .wrapping_add(1442695040888963407);
         let fraction = (self.state >> 11) as f64 / (1u64 << 53) as f64;
         self.low + (self.high - self.low) * fraction
+    }
+}
+
+/// What [`fixed_steps`] measured.
+pub struct FixedSteps<const N: usize> {
+    /// The state at the end.
+    pub end: [f64; N],
+    /// Largest error of the continuous extensions at interior points against `exact`.
+    pub dense_error: f64,
+    /// Error norm of the first step (unit absolute tolerance, no relative one).
+    pub first_norm: f64,
+    /// Right-hand-side evaluations, extensions included.
+    pub evaluations: u64,
+}
+
+/// `steps` equal steps of method `M` from `y0` at 0 to `t_end`, bypassing
+/// the controller, with every step's continuous extension checked at its
+/// end (exactly the end state) and measured inside against `exact`.
+pub fn fixed_steps<M: Method<N>, const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    y0: [f64; N],
+    t_end: f64,
+    steps: u32,
+    exact: impl Fn(f64) -> [f64; N],
+) -> FixedSteps<N> {
+    let h = t_end / f64::from(steps);
+    let atol = [1.0; N];
+    let tolerances = Tolerances {
+        rtol: 0.0,
+        atol: &atol,
+    };
+    let mut stages = M::stages();
+    let mut evaluations = 0;
+    let (mut y, mut k1) = (y0, [0.0; N]);
+    system.derivatives(0.0, &y, &mut k1).ok().unwrap();
+    let (mut dense_error, mut first_norm) = (0.0_f64, 0.0);
+    for index in 0..steps {
+        let t = f64::from(index) * h;
+        let t_new = if index + 1 == steps { t_end } else { t + h };
+        let (mut y_new, mut k_new) = ([0.0; N], [0.0; N]);
+        let norm = M::trial(
+            system,
+            t,
+            t_new,
+            h,
+            &y,
+            &k1,
+            tolerances,
+            &mut stages,
+            &mut y_new,
+            &mut evaluations,
+        )
+        .ok()
+        .unwrap();
+        if index == 0 {
+            first_norm = norm;
+        }
+        M::end_derivative(
+            system,
+            t_new,
+            &y_new,
+            &mut stages,
+            &mut k_new,
+            &mut evaluations,
+        )
+        .ok()
+        .unwrap();
+        let dense = M::dense(
+            system,
+            t,
+            h,
+            &y,
+            &y_new,
+            &k1,
+            &k_new,
+            &mut stages,
+            &mut evaluations,
+        )
+        .ok()
+        .unwrap();
+        assert_eq!(dense.at(dense.end()), y_new);
+        for theta in [0.15, 0.5, 0.85] {
+            let inside = t + theta * h;
+            dense_error = dense_error.max(max_error(&dense.at(inside), &exact(inside)));
+        }
+        y = y_new;
+        k1 = k_new;
+    }
+    FixedSteps {
+        end: y,
+        dense_error,
+        first_norm,
+        evaluations,
     }
 }
