@@ -263,6 +263,28 @@ fn stage_state<const N: usize>(
     state
 }
 
+/// Evaluates stage `s` at `time`, from the state `y + h sum_j a_sj k_j`
+/// of its row, into `k[s]`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn evaluate_stage<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    time: f64,
+    y: &[f64; N],
+    h: f64,
+    k: &mut [[f64; N]; 16],
+    s: usize,
+    row: &[(usize, f64)],
+    evaluations: &mut u64,
+) -> Result<(), S::Error> {
+    let state = stage_state(y, h, k, row);
+    *evaluations += 1;
+    let mut derivative = [0.0; N];
+    system.derivatives(time, &state, &mut derivative)?;
+    k[s] = derivative;
+    Ok(())
+}
+
 /// The sixteen stages of a step: 0-11 of the trial, 12 the derivative at
 /// its end, 13-15 those of the continuous extension.
 pub struct Dop853Stages<const N: usize> {
@@ -271,10 +293,12 @@ pub struct Dop853Stages<const N: usize> {
 
 impl<const N: usize> Method<N> for Dop853 {
     const ORDER: f64 = 8.0;
-    // Hairer's defaults for DOP853: no PI term, the step may shrink to a
-    // third and grow sixfold.
+    // A PI term with beta 0.04 where Hairer's default for DOP853 has none:
+    // on the paper's sweep it rejects 614 of 9 137 trial steps instead of
+    // 1 403 of 9 621, for fewer evaluations. Hairer's step limits: the step
+    // may shrink to a third and grow sixfold.
     const BETA: f64 = 0.04;
-    const ALPHA: f64 = 1.0 / 8.0 - 0.2 * 0.04;
+    const ALPHA: f64 = 1.0 / 8.0 - 0.2 * <Self as Method<N>>::BETA;
     const MIN_FACTOR: f64 = 0.333;
     const MAX_FACTOR: f64 = 6.0;
     type Stages = Dop853Stages<N>;
@@ -302,13 +326,9 @@ impl<const N: usize> Method<N> for Dop853 {
         let rows: [&[(usize, f64)]; 11] = [&A1, &A2, &A3, &A4, &A5, &A6, &A7, &A8, &A9, &A10, &A11];
         for (index, row) in rows.into_iter().enumerate() {
             let s = index + 1;
-            let state = stage_state(y, h, k, row);
             // The last stage is at the step's end: exactly t_new.
             let time = if s == 11 { t_new } else { t + C[s] * h };
-            *evaluations += 1;
-            let mut derivative = [0.0; N];
-            system.derivatives(time, &state, &mut derivative)?;
-            k[s] = derivative;
+            evaluate_stage(system, time, y, h, k, s, row, evaluations)?;
         }
         *y_new = stage_state(y, h, k, &A12);
         let solution = weighted(k, &A12);
@@ -362,11 +382,7 @@ impl<const N: usize> Method<N> for Dop853 {
         let rows: [&[(usize, f64)]; 3] = [&A13, &A14, &A15];
         for (index, row) in rows.into_iter().enumerate() {
             let s = index + 13;
-            let state = stage_state(y, h, k, row);
-            *evaluations += 1;
-            let mut derivative = [0.0; N];
-            system.derivatives(t + C[s] * h, &state, &mut derivative)?;
-            k[s] = derivative;
+            evaluate_stage(system, t + C[s] * h, y, h, k, s, row, evaluations)?;
         }
         let [difference, bspline, cubic] = hermite_terms(h, y, y_new, k1, k_new);
         let mut coefficients = [

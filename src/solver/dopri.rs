@@ -113,8 +113,9 @@ pub trait Method<const N: usize> {
     const ORDER: f64;
     /// PI controller gain on the previous error norm (Hairer's `beta`).
     const BETA: f64;
-    /// Controller exponent on the current error norm:
-    /// `1/(q + 1) - 0.75 beta` for an error estimate of order `q`.
+    /// Controller exponent on the current error norm, Hairer's
+    /// `expo1`: `1/(q + 1)` less a multiple of `BETA` for an error estimate
+    /// of order `q` (DOPRI5 `1/5 - 0.75 beta`, DOP853 `1/8 - 0.2 beta`).
     const ALPHA: f64;
     /// Largest shrink of the step after an accepted or rejected step.
     const MIN_FACTOR: f64;
@@ -189,7 +190,7 @@ pub struct Dopri5Stages<const N: usize> {
 impl<const N: usize> Method<N> for Dopri5 {
     const ORDER: f64 = 5.0;
     const BETA: f64 = 0.04;
-    const ALPHA: f64 = 0.2 - 0.75 * 0.04;
+    const ALPHA: f64 = 0.2 - 0.75 * <Self as Method<N>>::BETA;
     const MIN_FACTOR: f64 = 0.2;
     const MAX_FACTOR: f64 = 10.0;
     type Stages = Dopri5Stages<N>;
@@ -387,6 +388,7 @@ impl<M: Method<N>, const N: usize> EmbeddedRungeKutta<M, N> {
             method: PhantomData,
         }
     }
+
     /// Limits the steps (accepted and rejected) one call may take; a call
     /// that needs more ends in [`SolverError::TooManySteps`] at its last
     /// accepted step.
@@ -1140,6 +1142,7 @@ impl<M: Method<N>, const N: usize> Integrator<N> for EmbeddedRungeKutta<M, N> {
         self.statistics
     }
 }
+
 /// Serde for `[f64; N]` (serde derives arrays only up to 32 and not for a
 /// const-generic length): a sequence of N floats, length-checked on reading.
 mod fixed_array {
@@ -1251,6 +1254,7 @@ mod fixed_rows {
         deserializer.deserialize_tuple(K, RowsVisitor::<N, K>)
     }
 }
+
 #[cfg(test)]
 mod tests {
     use super::super::test_problems::*;
