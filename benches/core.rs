@@ -71,7 +71,7 @@ fn callgrind_workload(
         simulation.set_inputs(BaseInputs::default(), &[[None; 6]; 2]);
         simulation.advance((k + 1) as f64 * 1e-3).unwrap();
     }
-    black_box(simulation.state);
+    black_box(simulation.state());
 }
 
 /// The FMI 2.0 C API called in-process (as an importer would), 6000 steps of

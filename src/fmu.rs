@@ -82,8 +82,14 @@ impl FmiInstance for Instance {
     fn get_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Status {
         Instance::get_output_derivatives(self, vrs, orders, out)
     }
+    // The FMI layers tried `quick_step` already.
     fn do_step(&mut self, current_time: f64, step: f64, policy: DiscardPolicy) -> StepResult {
-        Instance::do_step(self, current_time, step, policy)
+        Instance::do_step_in_general(self, current_time, step, policy)
+    }
+    // Inlined into the FMI layers' doStep: the common step is a few dozen instructions.
+    #[inline(always)]
+    fn quick_step(&mut self, current_time: f64, step: f64) -> Option<f64> {
+        Instance::quick_step(self, current_time, step)
     }
     fn last_successful_time(&self) -> f64 {
         Instance::last_successful_time(self)

@@ -69,6 +69,23 @@ impl InputHistory {
         self.count = (self.count + 1).min(3);
     }
 
+    /// Whether all three samples are recorded and have exactly this pose.
+    pub fn full_of(&self, pose: &[f64; 3]) -> bool {
+        self.count == 3 && self.newest_hold(3, pose)
+    }
+
+    /// [`InputHistory::record`] of the newest pose again at a later `time`
+    /// in a history [`InputHistory::full_of`] it: only the times move (the
+    /// poses would move onto the same values). The quickest doStep records
+    /// the held inputs so.
+    #[inline]
+    pub fn record_again(&mut self, time: f64) {
+        debug_assert!(self.full_of(&self.samples[0].pose) && time > self.samples[0].time);
+        self.samples[2].time = self.samples[1].time;
+        self.samples[1].time = self.samples[0].time;
+        self.samples[0].time = time;
+    }
+
     /// Number of recorded points.
     pub fn len(&self) -> usize {
         self.count

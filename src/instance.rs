@@ -3,7 +3,9 @@
 //! C calls into these methods; every rule that both versions share lives here.
 
 use crate::excitation::Sweep;
-use crate::fmi::rules::{check_communication_step, check_experiment, check_value, settable};
+use crate::fmi::rules::{
+    check_communication_step, check_experiment, check_value, communication_step_end, settable,
+};
 use crate::input::{InputDerivatives, VelocitySource};
 use crate::logging::LogCategory;
 use crate::model::{known, ResponseJacobian, KNOWNS};
@@ -152,8 +154,9 @@ impl Core {
 pub type SavedState = Core;
 
 /// Magic bytes and format version at the head of a serialized FMU state (v2: ends in a
-/// checksum).
-const STATE_MAGIC: &[u8; 8] = b"CISOSTv2";
+/// checksum; v3: the simulation records whether its state is still to be evaluated, a
+/// field postcard reads by position, so a v2 state would be misread and is refused).
+const STATE_MAGIC: &[u8; 8] = b"CISOSTv3";
 
 /// What an FMI layer asks a step to do when it cannot be completed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -311,15 +314,23 @@ impl Instance {
 
     /// Logs an error for a call the state machine forbids. Per FMI, an illegal
     /// call is an error like any other.
+    #[inline]
     pub fn check_mode(&mut self, allowed: ModeSet) -> Result<(), Status> {
         if allowed.contains(self.core.mode) {
             Ok(())
         } else {
-            let mode = self.core.mode;
-            Err(self.fail(&format!(
-                "not allowed in mode {mode:?} (illegal call sequence)"
-            )))
+            Err(self.refuse_in_this_mode())
         }
+    }
+
+    /// The error of [`Instance::check_mode`].
+    #[cold]
+    #[inline(never)]
+    fn refuse_in_this_mode(&mut self) -> Status {
+        let mode = self.core.mode;
+        self.fail(&format!(
+            "not allowed in mode {mode:?} (illegal call sequence)"
+        ))
     }
 
     /// Switches debug logging. `categories` empty means all.
@@ -421,7 +432,7 @@ impl Instance {
                 LogCategory::Events,
                 &format!(
                     "terminated at t = {}: {} accepted and {} rejected internal steps, {} right-hand-side evaluations",
-                    simulation.time, stats.accepted_steps, stats.rejected_steps, stats.rhs_evaluations
+                    simulation.time(), stats.accepted_steps, stats.rejected_steps, stats.rhs_evaluations
                 ),
             );
         }
@@ -634,12 +645,32 @@ impl Instance {
     }
 
     /// Advances from `current_time` by `step` (FMI doStep).
+    #[inline]
     pub fn do_step(&mut self, current_time: f64, step: f64, policy: DiscardPolicy) -> StepResult {
+        match self.quick_step(current_time, step) {
+            Some(end) => StepResult {
+                status: Status::Ok,
+                last_successful_time: end,
+            },
+            None => self.do_step_in_general(current_time, step, policy),
+        }
+    }
+
+    /// [`Instance::do_step`] in general (the FMI layers call it after
+    /// trying [`Instance::quick_step`] themselves): out of line, so that the
+    /// common case does not pay for its stack frame.
+    #[inline(never)]
+    pub fn do_step_in_general(
+        &mut self,
+        current_time: f64,
+        step: f64,
+        policy: DiscardPolicy,
+    ) -> StepResult {
         let time = self
             .core
             .simulation
             .as_ref()
-            .map_or(self.core.start_time, |s| s.time);
+            .map_or(self.core.start_time, |s| s.time());
         let fail = |instance: &mut Self, message: String| StepResult {
             status: instance.fail(&message),
             last_successful_time: time,
@@ -720,6 +751,35 @@ impl Instance {
         }
     }
 
+    /// [`Instance::do_step`] in the common case of a master stepping faster
+    /// than the integrator with the base inputs held (none set since the
+    /// last step): where the step needs no integration
+    /// ([`Simulation::hold_inputs_and_advance_within_step`]), takes it and
+    /// returns its end; it cannot fail, so there is nothing to roll back
+    /// either. `None`, changing nothing, otherwise: the general path decides.
+    #[inline(always)]
+    pub fn quick_step(&mut self, current_time: f64, step: f64) -> Option<f64> {
+        // Inputs not pending: neither values nor derivatives were set since
+        // the last step took them (setting either marks them), so
+        // `take_inputs` would hand the simulation the same inputs again.
+        if self.core.inputs_pending || self.core.mode != Mode::StepMode || self.model_exchange {
+            return None;
+        }
+        let simulation = self.core.simulation.as_mut()?;
+        // The cheapest refusal first: landing, the window is always closed.
+        if !(current_time + step <= simulation.hold_window_end()) {
+            return None;
+        }
+        let end =
+            communication_step_end(simulation.time(), current_time, step, self.core.stop_time)?;
+        if !simulation.hold_inputs_and_advance_within_step(end) {
+            return None;
+        }
+        self.core.invalidate_outputs();
+        self.core.last_successful_time = end;
+        Some(end)
+    }
+
     /// End of the last successful step (or the good part of a discarded one).
     pub fn last_successful_time(&self) -> f64 {
         self.core.last_successful_time
@@ -735,7 +795,7 @@ impl Instance {
         self.core
             .simulation
             .as_ref()
-            .map_or(self.core.start_time, |s| s.time)
+            .map_or(self.core.start_time, |s| s.time())
     }
 
     /// Copy of the FMU state.
@@ -874,17 +934,18 @@ impl Instance {
             // The start depends on everything (equilibrium): take the full path.
             return self.ensure_outputs();
         }
-        let Some(simulation) = self.core.simulation.as_ref() else {
+        let Some(simulation) = self.core.simulation.as_mut() else {
             return Err(self.fail("outputs are not available before initialization"));
         };
         if !simulation.isolator.parameters.rod_masses().are_zero() {
             // The rods' kinetic energy needs the base motion and the leg angles.
             return self.ensure_outputs();
         }
+        simulation.settle();
         let platform = simulation.platform();
         let kinetic = simulation.isolator.kinetic_energy(&platform);
-        let time = simulation.time;
-        let state = simulation.state;
+        let time = simulation.time();
+        let state = simulation.state();
         let values = &mut self.core.values;
         values[Var::Time.index()] = time;
         values[Var::PlatformX.index()..=Var::PlatformOmega.index()].copy_from_slice(&state[..6]);
@@ -916,15 +977,16 @@ impl Instance {
             // instant): outputs that feed through use them.
             self.take_inputs()?;
         }
-        let Some(simulation) = self.core.simulation.as_ref() else {
+        let Some(simulation) = self.core.simulation.as_mut() else {
             return Err(self.fail("outputs are not available before initialization"));
         };
+        simulation.settle();
         let evaluation = match simulation.evaluate() {
             Ok(evaluation) => evaluation,
             Err(error) if is_model_exchange_running(self.core.mode) => {
                 // The importer's integrator tried a state out of the
                 // mechanism's range: it may retry with a smaller step.
-                let time = simulation.time;
+                let time = simulation.time();
                 self.log(
                     Status::Discard,
                     LogCategory::StatusDiscard,
@@ -937,7 +999,7 @@ impl Instance {
             }
             Err(error) => return Err(self.fail(&format!("outputs cannot be evaluated: {error}"))),
         };
-        let time = simulation.time;
+        let time = simulation.time();
         let h0 = simulation.isolator.parameters.reference_height;
         let values = &mut self.core.values;
         let mut put = |var: Var, value: f64| values[var.index()] = value;
@@ -998,7 +1060,7 @@ impl Instance {
         let Some(simulation) = self.core.simulation.as_mut() else {
             return self.fail("no simulation (internal error)");
         };
-        simulation.time = time;
+        simulation.set_time(time);
         self.core.last_successful_time = time;
         self.core.invalidate_outputs();
         Status::Ok
@@ -1029,7 +1091,7 @@ impl Instance {
         let Some(simulation) = self.core.simulation.as_mut() else {
             return self.fail("no simulation (internal error)");
         };
-        simulation.state[..CONTINUOUS_STATES].copy_from_slice(states);
+        simulation.state_mut()[..CONTINUOUS_STATES].copy_from_slice(states);
         self.core.invalidate_outputs();
         Status::Ok
     }
@@ -1133,7 +1195,7 @@ impl Instance {
             return Err(self.fail("no simulation (internal error)"));
         };
         let platform = simulation.platform();
-        let base = simulation.base_motion(simulation.time);
+        let base = simulation.base_motion(simulation.time());
         let isolator = simulation.isolator;
         let jacobian = match isolator.respond_with_jacobian(&platform, &base) {
             Ok((_, jacobian)) => jacobian,
@@ -1152,7 +1214,7 @@ impl Instance {
 
     /// The integrated state, for tests and benchmarks.
     pub fn state_vector(&self) -> Option<[f64; STATE_SIZE]> {
-        self.core.simulation.as_ref().map(|s| s.state)
+        self.core.simulation.as_ref().map(Simulation::state)
     }
 }
 

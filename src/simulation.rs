@@ -44,7 +44,41 @@ pub enum Solver {
     DormandPrince853(DormandPrince853<STATE_SIZE>),
 }
 
+/// [`Simulation::hold_window_end`] when closed.
+fn closed_window() -> f64 {
+    f64::NEG_INFINITY
+}
+
 impl Solver {
+    /// Where the adaptive integrator's last interpolating step ends.
+    fn extension_end(&self) -> Option<f64> {
+        match self {
+            Solver::DormandPrince45(solver) => solver.extension_end(),
+            Solver::DormandPrince853(solver) => solver.extension_end(),
+            Solver::RungeKutta4(_) => None,
+        }
+    }
+
+    /// The adaptive integrator's continuous extension of its last step at
+    /// `t`, remembered as the point last returned; `None` for RK4 or before
+    /// an interpolating step.
+    fn extension_at(&mut self, t: f64) -> Option<[f64; STATE_SIZE]> {
+        match self {
+            Solver::DormandPrince45(solver) => solver.extension_at(t),
+            Solver::DormandPrince853(solver) => solver.extension_at(t),
+            Solver::RungeKutta4(_) => None,
+        }
+    }
+
+    /// [`Solver::extension_at`] without remembering the point.
+    fn extension_value(&self, t: f64) -> Option<[f64; STATE_SIZE]> {
+        match self {
+            Solver::DormandPrince45(solver) => solver.extension_value(t),
+            Solver::DormandPrince853(solver) => solver.extension_value(t),
+            Solver::RungeKutta4(_) => None,
+        }
+    }
+
     /// Counters of the integrator.
     pub fn statistics(&self) -> Statistics {
         match self {
@@ -166,10 +200,32 @@ pub struct Simulation {
     pub base_settings: BaseSettings,
     /// Start of the simulation (the sweep's zero), s.
     pub start_time: f64,
-    /// Current time, s.
-    pub time: f64,
-    /// Current state, see [`state_index`].
-    pub state: [f64; STATE_SIZE],
+    /// Current time, s ([`Simulation::time`]).
+    time: f64,
+    /// Current state, see [`state_index`], unless `state_deferred`: read it
+    /// with [`Simulation::state`].
+    state: [f64; STATE_SIZE],
+    /// Whether the state at `time` is still to be evaluated from the
+    /// integrator's continuous extension (`state` then holds an earlier
+    /// one): a step that ended inside the integrator's last step
+    /// ([`Simulation::hold_inputs_and_advance_within_step`]) leaves it there
+    /// until it is read, so that a master stepping faster than the
+    /// integrator pays for no work it does not use.
+    state_deferred: bool,
+    /// Whether the base is at rest under the last inputs, recorded often
+    /// enough that the displacement-derived velocity is zero: what
+    /// `still_at_rest` found when they were set. The same inputs again
+    /// then need only be recorded. A cache: false after deserialization.
+    #[serde(skip)]
+    inputs_at_rest: bool,
+    /// Up to when the master may step without integration
+    /// ([`Simulation::hold_inputs_and_advance_within_step`]): the end of the
+    /// interpolating integrator's last step, set when a step ends inside
+    /// it with the base at rest under the inputs; minus infinity (closed)
+    /// from anything that changes the inputs, the physics, the state or the
+    /// time otherwise. A cache: closed after deserialization.
+    #[serde(skip, default = "closed_window")]
+    hold_window_end: f64,
     /// Base pose inputs at recent communication points.
     pub history: InputHistory,
     /// The base motion from the current communication point on (without the sweep).
@@ -349,6 +405,9 @@ impl Simulation {
             start_time,
             time: start_time,
             state: [0.0; STATE_SIZE],
+            state_deferred: false,
+            inputs_at_rest: false,
+            hold_window_end: closed_window(),
             history: InputHistory::default(),
             trajectory: BaseTrajectory::at_rest(start_time, inputs.pose),
             solver,
@@ -385,9 +444,91 @@ impl Simulation {
     /// the base does the work of that jump: the change of elastic energy is
     /// added to the base work, so the energy balance stays closed.
     pub fn set_inputs(&mut self, inputs: BaseInputs, derivatives: &InputDerivatives) {
-        if !self.still_at_rest(&inputs, derivatives) {
+        // A jump of the base pose adds to the base work: the state must be there.
+        self.settle();
+        self.hold_window_end = closed_window();
+        self.inputs_at_rest = self.still_at_rest(&inputs, derivatives);
+        if !self.inputs_at_rest {
             self.take_new_inputs(inputs, derivatives);
         }
+    }
+
+    /// The state now (see `state_index`).
+    #[inline]
+    pub fn state(&self) -> [f64; STATE_SIZE] {
+        if self.state_deferred {
+            if let Some(state) = self.solver.extension_value(self.time) {
+                return state;
+            }
+        }
+        self.state
+    }
+
+    /// Evaluates a deferred state (see [`Simulation::state`]); cheap when
+    /// there is none. The readers of many values call it first.
+    #[inline]
+    pub fn settle(&mut self) {
+        if std::mem::take(&mut self.state_deferred) {
+            if let Some(state) = self.solver.extension_at(self.time) {
+                self.state = state;
+            }
+        }
+    }
+
+    /// The state now, to change it (Model Exchange: the importer sets it).
+    pub fn state_mut(&mut self) -> &mut [f64; STATE_SIZE] {
+        self.settle();
+        self.hold_window_end = closed_window();
+        self.step_end.0 = None;
+        &mut self.state
+    }
+
+    /// Current time, s.
+    #[inline]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Up to when [`Simulation::hold_inputs_and_advance_within_step`] may
+    /// step (minus infinity while it may not).
+    #[inline]
+    pub fn hold_window_end(&self) -> f64 {
+        self.hold_window_end
+    }
+
+    /// Model Exchange: the importer sets the time.
+    pub fn set_time(&mut self, time: f64) {
+        self.settle();
+        self.hold_window_end = closed_window();
+        self.time = time;
+    }
+
+    /// A communication step that needs no integration, in the common case
+    /// of a master stepping faster than the integrator: the master set no
+    /// inputs since the last step (the caller knows, and that `t_end` is
+    /// after the current time), the last step left the base at rest under
+    /// them, so that [`Simulation::set_inputs`] would only record them
+    /// again, and `t_end` lies inside the step the interpolating integrator
+    /// took last (the window the last step opened). Then does what
+    /// `set_inputs` with the same inputs and [`Simulation::advance`] to
+    /// `t_end` do, except that the state at `t_end` is evaluated only when
+    /// it is read, and returns true. Returns false, changing nothing,
+    /// otherwise.
+    #[inline(always)]
+    pub fn hold_inputs_and_advance_within_step(&mut self, t_end: f64) -> bool {
+        // False for NaN too.
+        if !(t_end <= self.hold_window_end && t_end > self.time) {
+            return false;
+        }
+        // What `still_at_rest` does with the same inputs (the window is open
+        // only while the history is full of them).
+        self.history.record_again(self.time);
+        self.trajectory.start_time = self.time;
+        self.step_end.0 = None;
+        // What the integrator does: its extension at `t_end`, here when read.
+        self.time = t_end;
+        self.state_deferred = true;
+        true
     }
 
     /// [`Simulation::set_inputs`] in general.
@@ -522,12 +663,16 @@ impl Simulation {
     /// Model Exchange: the base follows these inputs (pose and velocity as
     /// given, plus the sweep) from now on.
     pub fn set_continuous_inputs(&mut self, inputs: BaseInputs) {
+        self.settle();
+        self.hold_window_end = closed_window();
+        self.inputs_at_rest = false;
         self.step_end = StepEndCache::default();
         self.continuous_inputs = Some(inputs);
     }
 
     /// Replaces the physics (tunable parameters changed between steps).
     pub fn set_isolator(&mut self, isolator: Isolator) {
+        self.hold_window_end = closed_window();
         self.isolator = isolator;
         self.system_unchanged = false;
         self.step_end = StepEndCache::default();
@@ -566,11 +711,13 @@ impl Simulation {
     /// Platform state now.
     #[inline]
     pub fn platform(&self) -> PlatformState {
-        platform_of(&self.state)
+        platform_of(&self.state())
     }
 
     /// Advances to `t_end` along the current base trajectory.
     pub fn advance(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        self.settle();
+        self.hold_window_end = closed_window();
         let unchanged = std::mem::replace(&mut self.system_unchanged, true);
         let interpolating = unchanged && self.base_settings.interpolate;
         let landing = !matches!(self.solver, Solver::RungeKutta4(_)) && !interpolating;
@@ -612,6 +759,15 @@ impl Simulation {
         match result {
             Ok(()) => {
                 self.time = t_end;
+                if interpolating
+                    && self.inputs_at_rest
+                    && self.history.full_of(&self.trajectory.pose)
+                {
+                    // The next steps up to the end of the integrator's step
+                    // only evaluate its extension (with the inputs held).
+                    self.hold_window_end =
+                        self.solver.extension_end().unwrap_or_else(closed_window);
+                }
                 Ok(())
             }
             Err(error) => {
@@ -656,13 +812,14 @@ impl Simulation {
 
     /// Forces, accelerations and energies at the current time.
     pub fn evaluate(&self) -> Result<Evaluation, RangeError> {
-        let platform = self.platform();
+        let state = self.state();
+        let platform = platform_of(&state);
         let fresh;
         let (base, response) = match &self.step_end.0 {
             // What the last landing step computed here: the same bits.
             Some(end)
                 if end.time == self.time
-                    && end.state == self.state
+                    && end.state == state
                     && self.continuous_inputs.is_none() =>
             {
                 (end.base, &end.response)
@@ -681,8 +838,8 @@ impl Simulation {
             potential_energy: response.elastic.energy
                 + self.isolator.gravitational_energy(&platform)
                 + response.rod_gravitational_energy,
-            dissipated_energy: self.state[state_index::DISSIPATED],
-            base_work: self.state[state_index::BASE_WORK],
+            dissipated_energy: state[state_index::DISSIPATED],
+            base_work: state[state_index::BASE_WORK],
         })
     }
 }
@@ -1188,6 +1345,127 @@ mod tests {
             interpolating_evaluations[1],
             interpolating_evaluations[0]
         );
+    }
+
+    /// The quick step (inputs held, the end inside the integrator's step)
+    /// against the general one (`set_inputs` with the same inputs, then
+    /// `advance`): the same states to the bit, read at every point or only
+    /// now and then, through an FMU-state copy and a serialized one; a
+    /// change of the inputs or of the physics closes the window, and the
+    /// quick step is then refused until an integrator step reopens it.
+    #[test]
+    fn quick_steps_inside_the_integrator_step_give_the_bits_of_the_general_path() {
+        let isolator = Isolator::new(Parameters::default()).unwrap();
+        let stiffer = Isolator::new(Parameters {
+            hinge_stiffness: Parameters::default().hinge_stiffness.map(|k| 1.1 * k),
+            ..Parameters::default()
+        })
+        .unwrap();
+        let moved = BaseInputs {
+            pose: [2e-5, 0.0, 0.0],
+            ..BaseInputs::default()
+        };
+        for solver in [adaptive(1e-8, 1e-10), adaptive853(1e-8, 1e-10)] {
+            for step in [1e-4, 1e-3] {
+                let start = || {
+                    let base = BaseSettings {
+                        interpolate: true,
+                        ..settings([0.35e-3, 0.225e-3, 0.01])
+                    };
+                    Simulation::start(
+                        isolator,
+                        base,
+                        solver.clone(),
+                        0.0,
+                        BaseInputs::default(),
+                        &NO_DERIVATIVES,
+                        StartCondition::Equilibrium,
+                    )
+                    .unwrap()
+                    .0
+                };
+                let (mut general, mut quick) = (start(), start());
+                let (mut quick_steps, mut serialized) = (0, None);
+                let steps = (0.4 / step) as usize;
+                let inputs_at = |k: usize| {
+                    if k < steps / 2 {
+                        BaseInputs::default()
+                    } else {
+                        moved
+                    }
+                };
+                for k in 0..steps {
+                    let end = (k + 1) as f64 * step;
+                    if k == steps / 3 {
+                        general.set_isolator(stiffer);
+                        quick.set_isolator(stiffer);
+                        assert!(!quick.hold_inputs_and_advance_within_step(end));
+                    }
+                    general.set_inputs(inputs_at(k), &NO_DERIVATIVES);
+                    general.advance(end).unwrap();
+                    // New inputs (at half time) go the general way, as an instance takes them.
+                    let held = k != steps / 2 && k > 0;
+                    if held && quick.hold_inputs_and_advance_within_step(end) {
+                        quick_steps += 1;
+                    } else {
+                        quick.set_inputs(inputs_at(k), &NO_DERIVATIVES);
+                        assert!(
+                            k != steps / 2 || !quick.hold_inputs_and_advance_within_step(end),
+                            "new inputs close the window"
+                        );
+                        quick.advance(end).unwrap();
+                    }
+                    assert_eq!(quick.time(), end);
+                    if k % 7 == 0 || k + 1 == steps {
+                        assert_eq!(
+                            quick.state().map(f64::to_bits),
+                            general.state().map(f64::to_bits),
+                            "step {k} of {step} s"
+                        );
+                        assert_eq!(quick.evaluate().unwrap(), general.evaluate().unwrap());
+                    }
+                    if k == steps / 4 {
+                        assert!(
+                            quick.state_deferred,
+                            "a quick step leaves the state to be read"
+                        );
+                        serialized = Some(postcard::to_stdvec(&quick).unwrap());
+                    }
+                }
+                assert_eq!(quick.history, general.history);
+                assert_eq!(quick.trajectory, general.trajectory);
+                // Most steps are quick where the integrator's steps span many communication steps.
+                assert!(
+                    quick_steps as f64 > 0.5 * steps as f64,
+                    "{quick_steps} quick of {steps} steps of {step} s"
+                );
+                // A deserialized copy of a deferred state goes on to the same bits
+                // (its window closed: the general path reopens it).
+                let mut copy: Simulation = postcard::from_bytes(&serialized.unwrap()).unwrap();
+                let mut original = start();
+                for k in 0..steps / 4 + 1 {
+                    original.set_inputs(inputs_at(k), &NO_DERIVATIVES);
+                    original.advance((k + 1) as f64 * step).unwrap();
+                }
+                assert_eq!(
+                    copy.state().map(f64::to_bits),
+                    original.state().map(f64::to_bits)
+                );
+                for k in steps / 4 + 1..steps / 3 {
+                    let end = (k + 1) as f64 * step;
+                    if !copy.hold_inputs_and_advance_within_step(end) {
+                        copy.set_inputs(inputs_at(k), &NO_DERIVATIVES);
+                        copy.advance(end).unwrap();
+                    }
+                    original.set_inputs(inputs_at(k), &NO_DERIVATIVES);
+                    original.advance(end).unwrap();
+                }
+                assert_eq!(
+                    copy.state().map(f64::to_bits),
+                    original.state().map(f64::to_bits)
+                );
+            }
+        }
     }
 
     fn final_pose(solver: Solver, communication_step: f64) -> [f64; 3] {

@@ -158,15 +158,81 @@ pub unsafe fn with_component<I: FmiInstance>(
     }));
     match outcome {
         Ok(Ok(status)) | Ok(Err(status)) => status,
+        Err(payload) => caught_panic(component, payload.as_ref()),
+    }
+}
+
+/// What [`with_component`] does with a caught panic: the instance goes to its
+/// error state with a message, and the call returns Error.
+#[cold]
+#[inline(never)]
+fn caught_panic<I: FmiInstance>(
+    component: &mut Component<I>,
+    payload: &(dyn std::any::Any + Send),
+) -> Status {
+    let what = panic_message(payload);
+    // Logging itself could panic (a broken sink); never let that escape either.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        component.instance.fail(&format!("internal error (caught panic: {what}); the instance is in its error state, reset or restore a saved state"))
+    }));
+    Status::Error
+}
+
+/// [`with_component`] for a function with a cheap common case (doStep inside
+/// the integrator's step): `quick` runs first, under the same panic guard,
+/// and the status it gives is the call's; where it gives none (changing
+/// nothing), the call goes on as [`with_component`] does, out of line. So
+/// the common case pays for no stack frame and no mode check: `quick` sees
+/// the instance in any mode and checks what it needs itself.
+///
+/// # Safety
+/// As for [`component`].
+#[inline(always)]
+pub unsafe fn with_component_quick<I: FmiInstance>(
+    handle: *mut c_void,
+    api: Api,
+    function: &'static str,
+    allowed: ModeSet,
+    quick: impl FnOnce(&mut Component<I>) -> Option<Status>,
+    body: impl FnOnce(&mut Component<I>) -> Status,
+) -> Status {
+    // SAFETY: forwarded contract.
+    let Some(component) = (unsafe { component::<I>(handle, api) }) else {
+        return Status::Error;
+    };
+    // (No `enter`: the quick case logs nothing, and the general one enters.)
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "panic-hook")]
+        if std::mem::take(&mut component.panic_next_call) {
+            panic!("panic forced by the test hook");
+        }
+        quick(component)
+    }));
+    match outcome {
+        Ok(Some(status)) => status,
+        // SAFETY: forwarded contract (the handle was just found valid).
+        Ok(None) => unsafe { with_component_out_of_line(handle, api, function, allowed, body) },
         Err(payload) => {
-            let what = panic_message(payload.as_ref());
-            // Logging itself could panic (a broken sink); never let that escape either.
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                component.instance.fail(&format!("internal error (caught panic: {what}); the instance is in its error state, reset or restore a saved state"))
-            }));
-            Status::Error
+            component.instance.enter(function);
+            caught_panic(component, payload.as_ref())
         }
     }
+}
+
+/// [`with_component`], not inlined (the general case of [`with_component_quick`]).
+///
+/// # Safety
+/// As for [`component`].
+#[inline(never)]
+unsafe fn with_component_out_of_line<I: FmiInstance>(
+    handle: *mut c_void,
+    api: Api,
+    function: &'static str,
+    allowed: ModeSet,
+    body: impl FnOnce(&mut Component<I>) -> Status,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { with_component(handle, api, function, allowed, body) }
 }
 
 /// Runs `body`, turning a panic into `fallback` (for exports without an instance).

@@ -716,8 +716,23 @@ pub unsafe extern "C" fn fmi2DoStep<I: FmiInstance>(
             )
             .status
     };
-    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 2.0 contract and are checked before use.
-    unsafe { call::<I>(c, "fmi2DoStep", ModeSet::of(&[Cmpl]), body) }
+    let quick = |component: &mut Component<I>| {
+        component
+            .instance
+            .quick_step(current_communication_point, communication_step_size)
+            .map(|_| Status::Ok)
+    };
+    // SAFETY: `c` is checked by `with_component_quick`; there are no other pointers.
+    to_c(unsafe {
+        ffi::with_component_quick(
+            c,
+            Api::Fmi2,
+            "fmi2DoStep",
+            ModeSet::of(&[Cmpl]),
+            quick,
+            body,
+        )
+    })
 }
 
 /// # Safety

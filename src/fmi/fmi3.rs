@@ -856,8 +856,29 @@ pub unsafe extern "C" fn fmi3DoStep<I: FmiInstance>(
         }
         result.status
     };
-    // SAFETY: `c` is checked by `call`; the other pointers follow the FMI 3.0 contract and are checked before use.
-    unsafe { call::<I>(c, "fmi3DoStep", STEP, body) }
+    let quick = |component: &mut Component<I>| {
+        if !(writable(event_handling_needed)
+            && writable(terminate_simulation)
+            && writable(early_return)
+            && writable(last_successful_time))
+        {
+            return None;
+        }
+        let end = component
+            .instance
+            .quick_step(current_communication_point, communication_step_size)?;
+        // SAFETY: as in `body`: all four checked non-null and aligned, written with `write`.
+        unsafe {
+            event_handling_needed.write(false);
+            terminate_simulation.write(false);
+            early_return.write(false);
+            last_successful_time.write(end);
+        }
+        Some(Status::Ok)
+    };
+    // SAFETY: `c` is checked by `with_component_quick`; the other pointers follow the FMI 3.0
+    // contract and are checked before use.
+    to_c(unsafe { ffi::with_component_quick(c, Api::Fmi3, "fmi3DoStep", STEP, quick, body) })
 }
 
 /// # Safety

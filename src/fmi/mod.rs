@@ -98,8 +98,17 @@ pub trait FmiInstance: Sized + 'static {
     /// FMI 2.0 fmi2GetRealOutputDerivatives / FMI 3.0 fmi3GetOutputDerivatives.
     fn get_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Status;
 
-    /// Advances from `current_time` by `step` (FMI doStep).
+    /// Advances from `current_time` by `step` (FMI doStep; the FMI layers
+    /// call it where [`FmiInstance::quick_step`] did not take the step).
     fn do_step(&mut self, current_time: f64, step: f64, policy: DiscardPolicy) -> StepResult;
+    /// [`FmiInstance::do_step`] where it is cheap and cannot fail, in Step
+    /// Mode only (the FMI layers call it first, before checking the mode):
+    /// the end of the step taken, or `None`, changing nothing, where the
+    /// general path must decide.
+    #[inline(always)]
+    fn quick_step(&mut self, _current_time: f64, _step: f64) -> Option<f64> {
+        None
+    }
     /// End of the last successful step.
     fn last_successful_time(&self) -> f64;
     /// Whether the FMU cannot continue by itself (FMI 2.0 fmi2Terminated).

@@ -132,32 +132,60 @@ pub fn check_communication_step(
     step: f64,
     stop_time: Option<f64>,
 ) -> Result<f64, String> {
-    if !(step > 0.0 && step.is_finite()) {
-        return Err(format!(
-            "communication step size {step} must be finite and positive"
-        ));
+    match communication_step_end(time, current_time, step, stop_time) {
+        Some(end) => Ok(end),
+        None => Err(communication_step_refusal(
+            time,
+            current_time,
+            step,
+            stop_time,
+        )),
     }
-    if !current_time.is_finite() {
-        return Err(format!("communication point {current_time} is not finite"));
-    }
-    // The master's clock and the FMU's may differ by rounding: both add step sizes.
-    if (current_time - time).abs() > 1e-9 * time.abs().max(1.0) {
-        return Err(format!(
-            "communication point {current_time} is not the FMU's current time {time}"
-        ));
-    }
+}
+
+/// The end of an acceptable communication step (see [`check_communication_step`]),
+/// `None` for any other: the checks alone, inlined into every step.
+#[inline(always)]
+pub fn communication_step_end(
+    time: f64,
+    current_time: f64,
+    step: f64,
+    stop_time: Option<f64>,
+) -> Option<f64> {
     let end = current_time + step;
-    if let Some(stop) = stop_time {
-        if end > stop + 1e-9 * stop.abs().max(1.0) {
-            return Err(format!("step to {end} goes past the stop time {stop}"));
-        }
+    // The master's clock and the FMU's may differ by rounding: both add step
+    // sizes. (Comparisons with NaN are false; `time` is finite, so this also
+    // refuses a current time that is not.)
+    let on_time = (current_time - time).abs() <= 1e-9 * time.abs().max(1.0);
+    let before_stop = stop_time.is_none_or(|stop| end <= stop + 1e-9 * stop.abs().max(1.0));
+    // Finite and positive: the bit patterns from the smallest subnormal to
+    // f64::MAX (LLVM turns the two comparisons into a longer bit test).
+    const POSITIVE_FINITE: std::ops::RangeInclusive<u64> = 1..=0x7fef_ffff_ffff_ffff;
+    let step_valid = POSITIVE_FINITE.contains(&step.to_bits());
+    (step_valid && on_time && before_stop && end > time).then_some(end)
+}
+
+/// Why [`communication_step_end`] refused a step, for the message.
+#[cold]
+#[inline(never)]
+fn communication_step_refusal(
+    time: f64,
+    current_time: f64,
+    step: f64,
+    stop_time: Option<f64>,
+) -> String {
+    let end = current_time + step;
+    if !(step > 0.0 && step.is_finite()) {
+        format!("communication step size {step} must be finite and positive")
+    } else if !current_time.is_finite() {
+        format!("communication point {current_time} is not finite")
+    } else if (current_time - time).abs() > 1e-9 * time.abs().max(1.0) {
+        format!("communication point {current_time} is not the FMU's current time {time}")
+    } else if let Some(stop) = stop_time.filter(|stop| end > stop + 1e-9 * stop.abs().max(1.0)) {
+        format!("step to {end} goes past the stop time {stop}")
+    } else {
+        format!("step of {step} s from {time} does not advance time (too small for its magnitude)")
     }
-    if !(end > time) {
-        return Err(format!(
-            "step of {step} s from {time} does not advance time (too small for its magnitude)"
-        ));
-    }
-    Ok(end)
 }
 
 /// Implements [`VariableRules`] for a table type with the fields `name`, `value_type`,

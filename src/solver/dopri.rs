@@ -672,6 +672,43 @@ impl<M: Method<N>, const N: usize> EmbeddedRungeKutta<M, N> {
         Ok(norm)
     }
 
+    /// Whether the last step of [`Self::advance_interpolating`] reaches from
+    /// `t_start` to `t_end` and passes through `y` at `t_start`.
+    #[inline]
+    fn extension_covers(&self, t_start: f64, y: &[f64; N], t_end: f64) -> bool {
+        let Some(step) = &self.dense else {
+            return false;
+        };
+        step.start() <= t_start
+            && t_start <= step.end()
+            && t_end <= step.end()
+            && step.passes_through(t_start, y)
+    }
+
+    /// Where the last step of [`Self::advance_interpolating`] ends (`None`
+    /// before one): a call on the unchanged system from the time it returned
+    /// to a time up to this one only evaluates that step's extension, which
+    /// a caller may leave to [`Self::extension_at`] until it needs the state.
+    #[inline]
+    pub fn extension_end(&self) -> Option<f64> {
+        self.dense.as_ref().map(|step| step.end())
+    }
+
+    /// The last step's continuous extension at `t` (inside that step),
+    /// remembered as the state last returned, as
+    /// [`Self::advance_interpolating`] remembers it; `None` before any
+    /// interpolating step.
+    #[inline]
+    pub fn extension_at(&mut self, t: f64) -> Option<[f64; N]> {
+        self.dense.as_mut().map(|step| step.at_returned(t))
+    }
+
+    /// [`Self::extension_at`] without remembering the point.
+    #[inline]
+    pub fn extension_value(&self, t: f64) -> Option<[f64; N]> {
+        self.dense.as_ref().map(|step| step.at(t))
+    }
+
     /// Like [`Integrator::advance`], but steps freely across `t_end` and
     /// returns the state there from the step's continuous extension (order
     /// 4 for DOPRI5, 7 for DOP853) instead of shortening a step to land on
@@ -696,18 +733,12 @@ impl<M: Method<N>, const N: usize> EmbeddedRungeKutta<M, N> {
         let unchanged = std::mem::take(&mut self.system_unchanged);
         // The common case, in place: the end is inside the step already
         // taken, and the call starts where the last one returned.
-        if unchanged {
+        if unchanged && self.extension_covers(t_start, y, t_end) {
+            self.last_end = None;
             if let Some(step) = &mut self.dense {
-                if step.start() <= t_start
-                    && t_start <= step.end()
-                    && t_end <= step.end()
-                    && step.passes_through(t_start, y)
-                {
-                    self.last_end = None;
-                    *y = step.at_returned(t_end);
-                    return Ok(());
-                }
+                *y = step.at_returned(t_end);
             }
+            return Ok(());
         }
         let last_end = self.last_end.take();
         let dense = self.dense.take();

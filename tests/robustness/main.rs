@@ -12,4 +12,5 @@ mod fmu_state;
 mod fuzz_api;
 mod memory;
 mod model_exchange;
+mod quick_step;
 mod state_machine;
