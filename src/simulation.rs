@@ -524,7 +524,8 @@ impl Simulation {
         // only while the history is full of them).
         self.history.record_again(self.time);
         self.trajectory.start_time = self.time;
-        self.step_end.0 = None;
+        // (No step-end evaluation to clear: an interpolating step keeps none.)
+        debug_assert!(self.step_end.0.is_none());
         // What the integrator does: its extension at `t_end`, here when read.
         self.time = t_end;
         self.state_deferred = true;

@@ -636,6 +636,19 @@ def main():
                 per_step[m][h] = {"wall": median([w for w, _ in times]) / study_stop,
                                   "cpu": median([c for _, c in times]) / study_stop}
     numbers["per_simulated_second"] = {m: {f"{h:g}": v for h, v in d.items()} for m, d in per_step.items()}
+    # The same with the 6 states read after every doStep: the part of the cost that
+    # grows with the number of points recorded (a doStep inside the integrator's step
+    # leaves the state to be evaluated when it is read).
+    per_step_read = {m: {} for m in MODES}
+    if exe is not None:
+        for m, mode in MODES.items():
+            for h in (1e-4, 1e-3, 1e-2):
+                times, _ = native_loop(exe, unzip2, md2, runs, mode, step=h, rtol=matched[m], atol=matched[m] / 100,
+                                       outputs=STATES, stop=study_stop)
+                per_step_read[m][h] = {"wall": median([w for w, _ in times]) / study_stop,
+                                       "cpu": median([c for _, c in times]) / study_stop}
+    numbers["per_simulated_second_states_read"] = {m: {f"{h:g}": v for h, v in d.items()}
+                                                   for m, d in per_step_read.items()}
     log(f"{args.instances} instances in one process ...")
     memory = many_instances(unzip2, md2, count=args.instances)
     memory["fmi3_state_bytes"] = fmi3_state_size()
@@ -732,8 +745,8 @@ def main():
         if per_step[m]:
             costs = {h: v["cpu"] for h, v in per_step[m].items()}
             spread = max(costs.values()) / min(costs.values())
-            checks.append((f"{label}: cost per simulated second flat within 20% for 0.1-10 ms steps",
-                           ", ".join(f"{h * 1e3:g} ms: {c * 1e3:.2f}" for h, c in costs.items())
+            checks.append((f"{label}: cost per simulated second (C loop, doStep) flat within 20% for 0.1-10 ms "
+                           "steps", ", ".join(f"{h * 1e3:g} ms: {c * 1e3:.2f}" for h, c in costs.items())
                            + f" ms/s CPU (max/min {spread:.2f})", spread <= 1.2))
     checks.append((f"{memory['count']} instances in one process work",
                    f"max abs(pose - lone instance) after {memory['steps']} round-robin steps: "
@@ -753,6 +766,14 @@ def main():
         if per_step[m]:
             other.append([f"cost per simulated second, C loop, doStep only, {m} (wall)",
                           ", ".join(f"{h * 1e3:g} ms: {v['wall'] * 1e3:.2f} ms/s" for h, v in per_step[m].items())])
+    for m in MODES:
+        if per_step_read[m]:
+            read = per_step_read[m]
+            # Reading cost per point: the extra CPU per simulated second over the points per second.
+            per_read = (read[1e-4]["cpu"] - per_step[m][1e-4]["cpu"]) / 1e4
+            other.append([f"cost per simulated second, C loop, doStep + the 6 states read at every step, {m} (CPU)",
+                          ", ".join(f"{h * 1e3:g} ms: {v['cpu'] * 1e3:.2f} ms/s" for h, v in read.items())
+                          + f" (reading them: {per_read * 1e9:.0f} ns per point at 0.1 ms)"])
     for m in MODES:
         if f"native_c_loop_dostep_only_{slug(m)}" in numbers:
             d = numbers[f"native_c_loop_dostep_only_{slug(m)}"]

@@ -706,7 +706,8 @@ pub unsafe extern "C" fn fmi2DoStep<I: FmiInstance>(
     communication_step_size: f64,
     _no_set_fmu_state_prior: Fmi2Boolean,
 ) -> Fmi2Status {
-    let body = |component: &mut Component<I>| {
+    // `move`: the closures take the arguments in registers, not from the stack.
+    let body = move |component: &mut Component<I>| {
         component
             .instance
             .do_step(
@@ -716,7 +717,7 @@ pub unsafe extern "C" fn fmi2DoStep<I: FmiInstance>(
             )
             .status
     };
-    let quick = |component: &mut Component<I>| {
+    let quick = move |component: &mut Component<I>| {
         component
             .instance
             .quick_step(current_communication_point, communication_step_size)

@@ -827,7 +827,8 @@ pub unsafe extern "C" fn fmi3DoStep<I: FmiInstance>(
     early_return: *mut Fmi3Boolean,
     last_successful_time: *mut Fmi3Float64,
 ) -> Fmi3Status {
-    let body = |component: &mut Component<I>| {
+    // `move`: the closures take the arguments in registers, not from the stack.
+    let body = move |component: &mut Component<I>| {
         if !(writable(event_handling_needed)
             && writable(terminate_simulation)
             && writable(early_return)
@@ -856,7 +857,7 @@ pub unsafe extern "C" fn fmi3DoStep<I: FmiInstance>(
         }
         result.status
     };
-    let quick = |component: &mut Component<I>| {
+    let quick = move |component: &mut Component<I>| {
         if !(writable(event_handling_needed)
             && writable(terminate_simulation)
             && writable(early_return)
