@@ -627,26 +627,29 @@ def main():
 
     # Step-size study (C loop, doStep only, every configuration at its matched tolerance).
     log(f"cost per simulated second at 0.1, 1, 10 ms steps ({study_stop:g} s, every configuration) ...")
-    per_step = {m: {} for m in MODES}
-    if exe is not None:
+    def step_study(outputs):
+        # The three step sizes take turns, one run each, so that the host's drift over
+        # the study falls on all three alike (their ratio is the target).
+        result = {m: {} for m in MODES}
+        if exe is None:
+            return result
         for m, mode in MODES.items():
-            for h in (1e-4, 1e-3, 1e-2):
-                times, _ = native_loop(exe, unzip2, md2, runs, mode, step=h, rtol=matched[m], atol=matched[m] / 100,
-                                       outputs=False, stop=study_stop)
-                per_step[m][h] = {"wall": median([w for w, _ in times]) / study_stop,
-                                  "cpu": median([c for _, c in times]) / study_stop}
+            samples = {h: [] for h in (1e-4, 1e-3, 1e-2)}
+            for _ in range(runs):
+                for h in samples:
+                    times, _ = native_loop(exe, unzip2, md2, 1, mode, step=h, rtol=matched[m],
+                                           atol=matched[m] / 100, outputs=outputs, stop=study_stop)
+                    samples[h] += times
+            result[m] = {h: {"wall": median([w for w, _ in t]) / study_stop,
+                             "cpu": median([c for _, c in t]) / study_stop} for h, t in samples.items()}
+        return result
+
+    per_step = step_study(False)
     numbers["per_simulated_second"] = {m: {f"{h:g}": v for h, v in d.items()} for m, d in per_step.items()}
     # The same with the 6 states read after every doStep: the part of the cost that
     # grows with the number of points recorded (a doStep inside the integrator's step
     # leaves the state to be evaluated when it is read).
-    per_step_read = {m: {} for m in MODES}
-    if exe is not None:
-        for m, mode in MODES.items():
-            for h in (1e-4, 1e-3, 1e-2):
-                times, _ = native_loop(exe, unzip2, md2, runs, mode, step=h, rtol=matched[m], atol=matched[m] / 100,
-                                       outputs=STATES, stop=study_stop)
-                per_step_read[m][h] = {"wall": median([w for w, _ in times]) / study_stop,
-                                       "cpu": median([c for _, c in times]) / study_stop}
+    per_step_read = step_study(STATES)
     numbers["per_simulated_second_states_read"] = {m: {f"{h:g}": v for h, v in d.items()}
                                                    for m, d in per_step_read.items()}
     log(f"{args.instances} instances in one process ...")
