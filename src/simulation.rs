@@ -8,8 +8,8 @@ use crate::model::{
     BaseMotion, Equilibrium, EquilibriumError, Isolator, PlatformState, RangeError, Response,
 };
 use crate::solver::{
-    DormandPrince45, DormandPrince853, EmbeddedRungeKutta, Integrator, Method, OdeSystem, Rk4,
-    SolverError, Statistics,
+    DenseOutput, DormandPrince45, DormandPrince853, EmbeddedRungeKutta, Integrator, Method,
+    OdeSystem, Rk4, SolverError, Statistics,
 };
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
@@ -50,31 +50,21 @@ fn closed_window() -> f64 {
 }
 
 impl Solver {
-    /// Where the adaptive integrator's last interpolating step ends.
-    fn extension_end(&self) -> Option<f64> {
+    /// The continuous extension of the adaptive integrator's last
+    /// interpolating step; `None` for RK4 or before such a step.
+    fn extension(&self) -> Option<&dyn DenseOutput<STATE_SIZE>> {
         match self {
-            Solver::DormandPrince45(solver) => solver.extension_end(),
-            Solver::DormandPrince853(solver) => solver.extension_end(),
+            Solver::DormandPrince45(solver) => solver.extension().map(|e| e as _),
+            Solver::DormandPrince853(solver) => solver.extension().map(|e| e as _),
             Solver::RungeKutta4(_) => None,
         }
     }
 
-    /// The adaptive integrator's continuous extension of its last step at
-    /// `t`, remembered as the point last returned; `None` for RK4 or before
-    /// an interpolating step.
-    fn extension_at(&mut self, t: f64) -> Option<[f64; STATE_SIZE]> {
+    /// [`Solver::extension`], to evaluate it remembering the point.
+    fn extension_mut(&mut self) -> Option<&mut dyn DenseOutput<STATE_SIZE>> {
         match self {
-            Solver::DormandPrince45(solver) => solver.extension_at(t),
-            Solver::DormandPrince853(solver) => solver.extension_at(t),
-            Solver::RungeKutta4(_) => None,
-        }
-    }
-
-    /// [`Solver::extension_at`] without remembering the point.
-    fn extension_value(&self, t: f64) -> Option<[f64; STATE_SIZE]> {
-        match self {
-            Solver::DormandPrince45(solver) => solver.extension_value(t),
-            Solver::DormandPrince853(solver) => solver.extension_value(t),
+            Solver::DormandPrince45(solver) => solver.extension_mut().map(|e| e as _),
+            Solver::DormandPrince853(solver) => solver.extension_mut().map(|e| e as _),
             Solver::RungeKutta4(_) => None,
         }
     }
@@ -457,8 +447,8 @@ impl Simulation {
     #[inline]
     pub fn state(&self) -> [f64; STATE_SIZE] {
         if self.state_deferred {
-            if let Some(state) = self.solver.extension_value(self.time) {
-                return state;
+            if let Some(extension) = self.solver.extension() {
+                return extension.at(self.time);
             }
         }
         self.state
@@ -469,8 +459,8 @@ impl Simulation {
     #[inline]
     pub fn settle(&mut self) {
         if std::mem::take(&mut self.state_deferred) {
-            if let Some(state) = self.solver.extension_at(self.time) {
-                self.state = state;
+            if let Some(extension) = self.solver.extension_mut() {
+                self.state = extension.at_returned(self.time);
             }
         }
     }
@@ -766,8 +756,10 @@ impl Simulation {
                 {
                     // The next steps up to the end of the integrator's step
                     // only evaluate its extension (with the inputs held).
-                    self.hold_window_end =
-                        self.solver.extension_end().unwrap_or_else(closed_window);
+                    self.hold_window_end = self
+                        .solver
+                        .extension()
+                        .map_or_else(closed_window, |extension| extension.end());
                 }
                 Ok(())
             }

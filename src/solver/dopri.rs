@@ -685,28 +685,21 @@ impl<M: Method<N>, const N: usize> EmbeddedRungeKutta<M, N> {
             && step.passes_through(t_start, y)
     }
 
-    /// Where the last step of [`Self::advance_interpolating`] ends (`None`
-    /// before one): a call on the unchanged system from the time it returned
-    /// to a time up to this one only evaluates that step's extension, which
-    /// a caller may leave to [`Self::extension_at`] until it needs the state.
+    /// The continuous extension of the last step of
+    /// [`Self::advance_interpolating`] (`None` before one). A call on the
+    /// unchanged system from the time it returned to a time up to the step's
+    /// end only evaluates it there (`DenseOutput::at_returned`), which a
+    /// caller may do itself when it needs the state.
     #[inline]
-    pub fn extension_end(&self) -> Option<f64> {
-        self.dense.as_ref().map(|step| step.end())
+    pub fn extension(&self) -> Option<&M::Dense> {
+        self.dense.as_ref()
     }
 
-    /// The last step's continuous extension at `t` (inside that step),
-    /// remembered as the state last returned, as
-    /// [`Self::advance_interpolating`] remembers it; `None` before any
-    /// interpolating step.
+    /// [`Self::extension`], to evaluate it with `DenseOutput::at_returned`
+    /// (which remembers the point, as [`Self::advance_interpolating`] does).
     #[inline]
-    pub fn extension_at(&mut self, t: f64) -> Option<[f64; N]> {
-        self.dense.as_mut().map(|step| step.at_returned(t))
-    }
-
-    /// [`Self::extension_at`] without remembering the point.
-    #[inline]
-    pub fn extension_value(&self, t: f64) -> Option<[f64; N]> {
-        self.dense.as_ref().map(|step| step.at(t))
+    pub fn extension_mut(&mut self) -> Option<&mut M::Dense> {
+        self.dense.as_mut()
     }
 
     /// Like [`Integrator::advance`], but steps freely across `t_end` and
