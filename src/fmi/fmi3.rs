@@ -827,13 +827,28 @@ pub unsafe extern "C" fn fmi3DoStep<I: FmiInstance>(
     early_return: *mut Fmi3Boolean,
     last_successful_time: *mut Fmi3Float64,
 ) -> Fmi3Status {
+    let outputs_writable = writable(event_handling_needed)
+        && writable(terminate_simulation)
+        && writable(early_return)
+        && writable(last_successful_time);
+    // No Event Mode, no early return. On Discard the step was rolled back to
+    // the communication point, so the master may simply retry; the last
+    // successful time is then the good part of the step (informative).
+    let write_outputs = move |last_successful: f64| {
+        if outputs_writable {
+            // SAFETY: all four checked non-null and aligned; written with `write`,
+            // so the caller's possibly uninitialized values are never read.
+            unsafe {
+                event_handling_needed.write(false);
+                terminate_simulation.write(false);
+                early_return.write(false);
+                last_successful_time.write(last_successful);
+            }
+        }
+    };
     // `move`: the closures take the arguments in registers, not from the stack.
     let body = move |component: &mut Component<I>| {
-        if !(writable(event_handling_needed)
-            && writable(terminate_simulation)
-            && writable(early_return)
-            && writable(last_successful_time))
-        {
+        if !outputs_writable {
             return bad_pointer(
                 &mut component.instance,
                 "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime",
@@ -844,37 +859,17 @@ pub unsafe extern "C" fn fmi3DoStep<I: FmiInstance>(
             communication_step_size,
             DiscardPolicy::RollBack,
         );
-        // No Event Mode, no early return. On Discard the step was rolled back
-        // to the communication point, so the master may simply retry; the
-        // last successful time is then the good part of the step (informative).
-        // SAFETY: all four checked non-null and aligned above; written with
-        // `write`, so the caller's possibly uninitialized values are never read.
-        unsafe {
-            event_handling_needed.write(false);
-            terminate_simulation.write(false);
-            early_return.write(false);
-            last_successful_time.write(result.last_successful_time);
-        }
+        write_outputs(result.last_successful_time);
         result.status
     };
     let quick = move |component: &mut Component<I>| {
-        if !(writable(event_handling_needed)
-            && writable(terminate_simulation)
-            && writable(early_return)
-            && writable(last_successful_time))
-        {
+        if !outputs_writable {
             return None;
         }
         let end = component
             .instance
             .quick_step(current_communication_point, communication_step_size)?;
-        // SAFETY: as in `body`: all four checked non-null and aligned, written with `write`.
-        unsafe {
-            event_handling_needed.write(false);
-            terminate_simulation.write(false);
-            early_return.write(false);
-            last_successful_time.write(end);
-        }
+        write_outputs(end);
         Some(Status::Ok)
     };
     // SAFETY: `c` is checked by `with_component_quick`; the other pointers follow the FMI 3.0
