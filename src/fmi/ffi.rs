@@ -147,6 +147,18 @@ pub unsafe fn with_component<I: FmiInstance>(
     let Some(component) = (unsafe { component::<I>(handle, api) }) else {
         return Status::Error;
     };
+    guarded(component, function, allowed, body)
+}
+
+/// [`with_component`] after the pointer check: the mode check and `body`
+/// under the panic guard.
+#[inline(always)]
+fn guarded<I: FmiInstance>(
+    component: &mut Component<I>,
+    function: &'static str,
+    allowed: ModeSet,
+    body: impl FnOnce(&mut Component<I>) -> Status,
+) -> Status {
     component.instance.enter(function);
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         #[cfg(feature = "panic-hook")]
@@ -181,8 +193,8 @@ fn caught_panic<I: FmiInstance>(
 /// [`with_component`] for a function with a cheap common case (doStep inside
 /// the integrator's step): `quick` runs first, under the same panic guard,
 /// and the status it gives is the call's; where it gives none (changing
-/// nothing), the call goes on as [`with_component`] does, out of line. So
-/// the common case pays for no stack frame and no mode check: `quick` sees
+/// nothing), the call goes on as [`with_component`] does, out of line
+/// ([`guarded_out_of_line`]). So the common case pays for no stack frame and no mode check: `quick` sees
 /// the instance in any mode and checks what it needs itself.
 ///
 /// # Safety
@@ -210,8 +222,7 @@ pub unsafe fn with_component_quick<I: FmiInstance>(
     }));
     match outcome {
         Ok(Some(status)) => status,
-        // SAFETY: forwarded contract (the handle was just found valid).
-        Ok(None) => unsafe { with_component_out_of_line(handle, api, function, allowed, body) },
+        Ok(None) => guarded_out_of_line(component, function, allowed, body),
         Err(payload) => {
             component.instance.enter(function);
             caught_panic(component, payload.as_ref())
@@ -219,20 +230,18 @@ pub unsafe fn with_component_quick<I: FmiInstance>(
     }
 }
 
-/// [`with_component`], not inlined (the general case of [`with_component_quick`]).
-///
-/// # Safety
-/// As for [`component`].
+/// [`guarded`] in a frame of its own: the general case of
+/// [`with_component_quick`], whose quick case then needs none. (The other
+/// exports inline [`guarded`]: out of line it cost each `getReal` call 40-90
+/// instructions more in `callgrind_matrix.py`.)
 #[inline(never)]
-unsafe fn with_component_out_of_line<I: FmiInstance>(
-    handle: *mut c_void,
-    api: Api,
+fn guarded_out_of_line<I: FmiInstance>(
+    component: &mut Component<I>,
     function: &'static str,
     allowed: ModeSet,
     body: impl FnOnce(&mut Component<I>) -> Status,
 ) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { with_component(handle, api, function, allowed, body) }
+    guarded(component, function, allowed, body)
 }
 
 /// Runs `body`, turning a panic into `fallback` (for exports without an instance).
